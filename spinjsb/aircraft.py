@@ -1,0 +1,154 @@
+"""Aircraft data: reference geometry, mass properties and control limits read from the
+JSBSim aircraft file, so the JSBSim model and the Python analyses share one source.
+
+Control sign conventions (the same as in the aircraft file's header):
+
+- elevator: position positive trailing edge down; command -1 is full up (pro-spin).
+- rudder: position positive trailing edge right (right pedal, nose-right yawing moment);
+  command +1 is full right (pro-spin in a right spin).
+- aileron: position positive for a right-roll command (right aileron up).
+
+Deflections are kept in radians internally; the aerodynamic data base names control settings in
+degrees (``rudder=25``), converted at its edge.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from lxml import etree
+
+from .errors import InputError
+from .paths import DEFAULT_AIRCRAFT, aircraft_file
+
+__all__ = ["AircraftData", "load_aircraft", "PRO_SPIN_RIGHT", "G_FT_S2"]
+
+#: Standard gravity [ft/s^2] (exact by definition, 9.80665 m/s^2).
+G_FT_S2 = 32.174048556430446
+
+#: Pro-spin control commands for a right spin: ailerons neutral, elevator full up, rudder full right.
+PRO_SPIN_RIGHT = {"aileron": 0.0, "elevator": -1.0, "rudder": 1.0}
+
+_IN = 1.0 / 12.0
+
+
+@dataclass(frozen=True)
+class AircraftData:
+    """Reference geometry and mass properties.
+
+    Attributes
+    ----------
+    name : str
+    path : Path            the JSBSim aircraft file
+    S : float              wing area [ft^2]
+    b : float              wing span [ft]
+    cbar : float           mean aerodynamic chord [ft]
+    weight : float         weight [lbf]
+    Ixx, Iyy, Izz, Ixz : float   body-axis inertias about the c.g. [slug ft^2]
+    xcg_in : float         c.g. station in the structural frame [in, aft positive]
+    limits_rad : dict      control -> (min, max) deflection [rad] for commands -1 and +1
+    """
+
+    name: str
+    path: Path
+    S: float
+    b: float
+    cbar: float
+    weight: float
+    Ixx: float
+    Iyy: float
+    Izz: float
+    Ixz: float
+    xcg_in: float
+    limits_rad: dict = field(default_factory=dict)
+
+    @property
+    def mass(self) -> float:
+        """Mass [slug]."""
+        return self.weight / G_FT_S2
+
+    def deflection_rad(self, control: str, command: float) -> float:
+        """Surface deflection [rad] of a normalized command (JSBSim aerosurface_scale law:
+        piecewise linear, -1 -> min, 0 -> 0, +1 -> max)."""
+        lo, hi = self.limits_rad[control]
+        c = max(-1.0, min(1.0, float(command)))
+        return c * (hi if c >= 0 else -lo)
+
+
+def _num(root, xpath: str, path: Path, unit_factor: dict | None = None) -> float:
+    el = root.find(xpath)
+    if el is None or el.text is None or not el.text.strip():
+        raise InputError(f"{path}: missing <{xpath}>")
+    try:
+        v = float(el.text)
+    except ValueError:
+        raise InputError(f"{path}: <{xpath}> is not a number: {el.text.strip()!r}") from None
+    if not math.isfinite(v):
+        raise InputError(f"{path}: <{xpath}> is not finite")
+    unit = el.get("unit", "")
+    if unit_factor is not None:
+        if unit not in unit_factor:
+            raise InputError(f"{path}: <{xpath}> has unit {unit!r}, expected one of {sorted(unit_factor)}")
+        v *= unit_factor[unit]
+    return v
+
+
+_CONTROL_OUTPUTS = {
+    "elevator": "fcs/elevator-pos-rad",
+    "rudder": "fcs/rudder-pos-rad",
+    "aileron": "fcs/left-aileron-pos-rad",
+}
+
+
+def load_aircraft(name_or_path: str | Path = DEFAULT_AIRCRAFT) -> AircraftData:
+    """Read an aircraft's reference data from its JSBSim XML file.
+
+    Parameters
+    ----------
+    name_or_path : str or Path
+        A name under the package's ``aircraft/`` folder, or a path to ``NAME.xml``.
+    """
+    p = Path(name_or_path)
+    if p.suffix != ".xml":
+        p = aircraft_file(str(name_or_path))
+    if not p.is_file():
+        raise InputError(f"{p}: aircraft file does not exist")
+    try:
+        root = etree.parse(str(p)).getroot()
+    except (etree.XMLSyntaxError, OSError) as exc:
+        raise InputError(f"{p}: malformed aircraft XML: {str(exc).splitlines()[0]}") from None
+    if root.tag != "fdm_config":
+        raise InputError(f"{p}: root element is <{root.tag}>, expected <fdm_config>")
+    ft2 = {"FT2": 1.0, "": 1.0, "M2": 10.763910416709722}
+    ft = {"FT": 1.0, "": 1.0, "IN": _IN, "M": 1 / 0.3048}
+    inertia = {"SLUG*FT2": 1.0, "": 1.0, "KG*M2": 0.7375621492772654}
+    lbs = {"LBS": 1.0, "": 1.0, "KG": 2.2046226218487757}
+    limits = {}
+    for ctl, out in _CONTROL_OUTPUTS.items():
+        for comp in root.iter("aerosurface_scale"):
+            o = comp.find("output")
+            if o is not None and o.text and o.text.strip() == out:
+                lo = _num(comp, "range/min", p)
+                hi = _num(comp, "range/max", p)
+                limits[ctl] = (lo, hi)
+        if ctl not in limits:
+            raise InputError(f"{p}: no aerosurface_scale writes {out} (control '{ctl}')")
+    data = AircraftData(
+        name=root.get("name", p.stem),
+        path=p,
+        S=_num(root, "metrics/wingarea", p, ft2),
+        b=_num(root, "metrics/wingspan", p, ft),
+        cbar=_num(root, "metrics/chord", p, ft),
+        weight=_num(root, "mass_balance/emptywt", p, lbs),
+        Ixx=_num(root, "mass_balance/ixx", p, inertia),
+        Iyy=_num(root, "mass_balance/iyy", p, inertia),
+        Izz=_num(root, "mass_balance/izz", p, inertia),
+        Ixz=_num(root, "mass_balance/ixz", p, inertia) if root.find("mass_balance/ixz") is not None else 0.0,
+        xcg_in=_num(root, "mass_balance/location/x", p),
+        limits_rad=limits,
+    )
+    for fld in ("S", "b", "cbar", "weight", "Ixx", "Iyy", "Izz"):
+        if getattr(data, fld) <= 0:
+            raise InputError(f"{p}: {fld} must be positive, got {getattr(data, fld)}")
+    return data

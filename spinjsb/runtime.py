@@ -1,0 +1,400 @@
+"""The JSBSim runtime: the only module of the package that imports ``jsbsim``.
+
+:class:`SpinSim` owns one ``jsbsim.FGFDMExec`` with the aircraft loaded from the package's own
+``aircraft/`` folder and the Python aerodynamic model attached.
+
+Design decisions (measured facts from JSBSim 1.3.3 in the project's notes):
+
+* **No injection lag.**  JSBSim's ``run()`` propagates with the derivatives of the previous
+  frame and then recomputes forces, so the plain loop "read, look up, write, run" would use
+  C(x_(k-1)) at x_k.  :meth:`SpinSim.step` instead runs, writes C(x_k) for the new state, and
+  re-evaluates the forces at x_k with a zero-time step (``suspend_integration(); run();
+  resume_integration()``), which leaves the multistep integrator history intact.
+* **Integrators set explicitly** after every load and reset (the defaults, Euler for the
+  rotational rate and attitude, lose tens of degrees of attitude in a tumble): AB4 for both
+  rates and the translational position, Buss's second-order Lie-group method for the
+  attitude quaternion.  See :data:`DEFAULT_INTEGRATORS`.
+* **Earth rotation off.**  A version-2 initialization file with ``planet_rotation_rate`` 0 is
+  loaded once; JSBSim keeps the setting for later ``ic/*`` initializations.  The analysis
+  is then that of a non-rotating round Earth (JSBSim's gravity model, local NED frame); the
+  transport rate of a spin's few ft/s of horizontal speed is below 1e-6 rad/s.
+* **Node handles in the step loop** (about 0.2 us a read or write, against 1.35 us for
+  ``fdm[path] = v``), and a guard that refuses a property that does not exist instead of
+  silently creating it.
+"""
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+os.environ.setdefault("JSBSIM_DEBUG", "0")  # no start-up banner
+import jsbsim  # noqa: E402  (the only import of jsbsim in the package)
+
+from .aircraft import AircraftData, load_aircraft  # noqa: E402
+from .errors import InputError  # noqa: E402
+from .paths import DEFAULT_AIRCRAFT, aircraft_dir  # noqa: E402
+from .state import BodyState, Controls, StateDerivative  # noqa: E402
+
+__all__ = ["SpinSim", "DEFAULT_DT", "DEFAULT_INTEGRATORS", "LOG_CHANNELS", "write_ic_file",
+           "JSBSIM_VERSION"]
+
+JSBSIM_VERSION = jsbsim.__version__
+
+#: Default integration step [s].  120 Hz is JSBSim's usual rate; the step-halving study of
+#: the time-history module shows what it costs in accuracy.
+DEFAULT_DT = 1.0 / 120.0
+
+#: JSBSim integrator codes: 5 = Adams-Bashforth 4, 7 = Buss 2 (attitude quaternion).
+DEFAULT_INTEGRATORS = {
+    "simulation/integrator/rate/rotational": 5,
+    "simulation/integrator/rate/translational": 5,
+    "simulation/integrator/position/rotational": 7,
+    "simulation/integrator/position/translational": 5,
+}
+
+#: Standard log channels: name -> (JSBSim property, internal unit).
+LOG_CHANNELS = {
+    "alpha": ("aero/alpha-rad", "rad"),
+    "beta": ("aero/beta-rad", "rad"),
+    "v": ("velocities/vt-fps", "ft/s"),
+    "vz": ("velocities/v-down-fps", "ft/s"),
+    "p": ("velocities/p-rad_sec", "rad/s"),
+    "q": ("velocities/q-rad_sec", "rad/s"),
+    "r": ("velocities/r-rad_sec", "rad/s"),
+    "omega_total": ("spin/omega-total-rad_sec", "rad/s"),
+    "omega_spin": ("spin/omega-spin-rad_sec", "rad/s"),
+    "lambda": ("spin/lambda-ss", "-"),
+    "phi": ("attitude/phi-rad", "rad"),
+    "theta": ("attitude/theta-rad", "rad"),
+    "psi": ("attitude/psi-rad", "rad"),
+    "h": ("position/h-sl-ft", "ft"),
+    "elevator": ("fcs/elevator-pos-rad", "rad"),
+    "rudder": ("fcs/rudder-pos-rad", "rad"),
+    "aileron": ("fcs/left-aileron-pos-rad", "rad"),
+}
+
+_COEF_PROPS = ("spin/coef/CX", "spin/coef/CY", "spin/coef/CZ",
+               "spin/coef/Cl", "spin/coef/Cm", "spin/coef/Cn")
+_INPUT_PROPS = ("aero/alpha-rad", "aero/beta-rad", "velocities/vt-fps",
+                "velocities/p-aero-rad_sec", "velocities/q-aero-rad_sec", "velocities/r-aero-rad_sec",
+                "fcs/elevator-pos-rad", "fcs/rudder-pos-rad", "fcs/left-aileron-pos-rad")
+_DERIV_PROPS = ("accelerations/udot-ft_sec2", "accelerations/vdot-ft_sec2", "accelerations/wdot-ft_sec2",
+                "accelerations/pdot-rad_sec2", "accelerations/qdot-rad_sec2", "accelerations/rdot-rad_sec2",
+                "velocities/phidot-rad_sec", "velocities/thetadot-rad_sec", "velocities/psidot-rad_sec",
+                "velocities/h-dot-fps")
+_FORCE_PROPS = ("forces/fbx-aero-lbs", "forces/fby-aero-lbs", "forces/fbz-aero-lbs",
+                "moments/l-aero-lbsft", "moments/m-aero-lbsft", "moments/n-aero-lbsft")
+_CMD_PROPS = {"aileron": "fcs/aileron-cmd-norm", "elevator": "fcs/elevator-cmd-norm",
+              "rudder": "fcs/rudder-cmd-norm"}
+
+
+def write_ic_file(path, state: BodyState, name: str = "spin", comment: str = "",
+                  latitude_deg: float = 0.0, longitude_deg: float = 0.0) -> Path:
+    """Write a JSBSim version-2 initialization file for a body state (atomically).
+
+    The file sets the planet rotation rate to zero (the project's convention), the position,
+    the 3-2-1 attitude relative to the local frame, the body velocity and the body rates.
+    """
+    path = Path(path)
+    s = state
+    text = f"""<?xml version="1.0"?>
+<!-- {comment or 'written by spinjsb'} -->
+<initialize name="{name}" version="2.0">
+  <planet_rotation_rate unit="RAD"> 0.0 </planet_rotation_rate>
+  <position frame="ECEF">
+    <latitude unit="DEG" type="geodetic"> {latitude_deg!r} </latitude>
+    <longitude unit="DEG"> {longitude_deg!r} </longitude>
+    <altitudeMSL unit="FT"> {s.h!r} </altitudeMSL>
+  </position>
+  <orientation unit="RAD" frame="LOCAL">
+    <roll> {s.phi!r} </roll>
+    <pitch> {s.theta!r} </pitch>
+    <yaw> {s.psi!r} </yaw>
+  </orientation>
+  <velocity unit="FT/SEC" frame="BODY">
+    <x> {s.u!r} </x>
+    <y> {s.v!r} </y>
+    <z> {s.w!r} </z>
+  </velocity>
+  <attitude_rate unit="RAD/SEC" frame="BODY">
+    <roll> {s.p!r} </roll>
+    <pitch> {s.q!r} </pitch>
+    <yaw> {s.r!r} </yaw>
+  </attitude_rate>
+</initialize>
+"""
+    tmp = path.with_name(f".{path.name}.tmp")
+    try:
+        tmp.write_text(text)
+        tmp.replace(path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+    return path
+
+
+@dataclass(frozen=True)
+class _Log:
+    names: tuple
+    nodes: tuple
+
+
+class SpinSim:
+    """One JSBSim instance flying the spin aircraft with Python aerodynamics.
+
+    Parameters
+    ----------
+    aero : AeroModel or None
+        The aerodynamic model (:class:`spinjsb.aerodata.AeroModel`) evaluated every step.
+        ``None`` leaves the coefficient properties as the caller writes them.
+    aircraft : str
+        Aircraft name under ``aircraft_path`` (default the bundled airplane).
+    aircraft_path : path, optional
+        Folder holding ``NAME/NAME.xml`` (default: the package's ``aircraft/``).
+    dt : float
+        Integration step [s].
+    integrators : dict, optional
+        JSBSim integrator properties to set after every load and reset.
+    workdir : path, optional
+        Folder for the instance's own files (initialization file, logs); a fresh temporary
+        folder by default.
+    """
+
+    def __init__(self, aero=None, aircraft: str = DEFAULT_AIRCRAFT, aircraft_path=None,
+                 dt: float = DEFAULT_DT, integrators: dict | None = None, workdir=None):
+        if not dt > 0:
+            raise InputError(f"integration step dt must be positive, got {dt}")
+        self.aero = aero
+        self.dt = float(dt)
+        self.integrators = dict(DEFAULT_INTEGRATORS if integrators is None else integrators)
+        adir = Path(aircraft_path) if aircraft_path is not None else aircraft_dir()
+        afile = adir / aircraft / f"{aircraft}.xml"
+        self.aircraft: AircraftData = load_aircraft(afile)  # validates the file, one-line errors
+        self._tmp = None
+        if workdir is None:
+            self._tmp = tempfile.TemporaryDirectory(prefix="spinjsb-")
+            workdir = self._tmp.name
+        self.workdir = Path(workdir)
+        self.fdm = jsbsim.FGFDMExec(str(self.workdir), None)
+        self.fdm.set_debug_level(0)
+        self.fdm.set_aircraft_path(str(adir.resolve()))
+        if not self.fdm.load_model(aircraft):
+            raise InputError(f"{afile}: JSBSim could not load the aircraft")
+        self.fdm.set_dt(self.dt)
+        self.pm = self.fdm.get_property_manager()
+        self._coef = tuple(self.node(p) for p in _COEF_PROPS)
+        self._lam = self.node("spin/lambda-ss")
+        self._om = self.node("spin/omega-ss-rad_sec")
+        self._in = tuple(self.node(p) for p in _INPUT_PROPS)
+        self._der = tuple(self.node(p) for p in _DERIV_PROPS)
+        self._frc = tuple(self.node(p) for p in _FORCE_PROPS)
+        self._cmd = {k: self.node(p) for k, p in _CMD_PROPS.items()}
+        # Earth rotation off, once; JSBSim keeps it for later ic/* initializations.
+        ic0 = write_ic_file(self.workdir / "_spinjsb_init.xml",
+                            BodyState(100.0, 0.0, 0.0, 0.0, 0.0, 0.0, h=6000.0),
+                            comment="spinjsb: zero planet rotation")
+        if not self.fdm.load_ic(str(ic0), False):
+            raise InputError(f"{ic0}: JSBSim could not read the initialization file")
+        self._set_integrators()
+        self.fdm.run_ic()
+        self._set_integrators()
+        self.steps = 0
+
+    # ----------------------------------------------------------------- properties
+    def node(self, path: str):
+        """Handle of an existing property; refuses a name the model does not have."""
+        if not self.pm.hasNode(path):
+            raise InputError(f"property '{path}' does not exist in aircraft '{self.aircraft.name}'")
+        return self.pm.get_node(path)
+
+    def get(self, path: str) -> float:
+        """Value of an existing property."""
+        return self.node(path).get_double_value()
+
+    def set(self, path: str, value: float) -> None:
+        """Write an existing property (misspelled names raise instead of creating a node)."""
+        self.node(path).set_double_value(float(value))
+
+    def _set_integrators(self):
+        for k, v in self.integrators.items():
+            self.set(k, v)
+
+    def set_controls(self, controls: Controls | dict) -> None:
+        """Set normalized commands (aileron, elevator, rudder in -1..1)."""
+        d = controls.as_dict() if isinstance(controls, Controls) else dict(controls)
+        for k, v in d.items():
+            if k not in self._cmd:
+                raise InputError(f"unknown control {k!r} (known: {', '.join(self._cmd)})")
+            if not -1.0 <= float(v) <= 1.0:
+                raise InputError(f"control {k} = {v} outside -1..1 (normalized command)")
+            self._cmd[k].set_double_value(float(v))
+
+    # ----------------------------------------------------------------- aerodynamics
+    def inject(self) -> tuple:
+        """Evaluate the aerodynamic model at the current state and write the coefficients."""
+        a, b, V, p, q, r, de, dr, da = [n.get_double_value() for n in self._in]
+        if self.aero is None:
+            return tuple(n.get_double_value() for n in self._coef)
+        if V < 1e-6:
+            C = (0.0,) * 6
+            om = 0.0
+        else:
+            C = self.aero.coefficients(a, b, V, p, q, r, de, dr, da)
+            ca, cb = math.cos(a), math.cos(b)
+            om = p * ca * cb + q * math.sin(b) + r * math.sin(a) * cb
+            self._lam.set_double_value(om * self.aircraft.b / (2.0 * V))
+        self._om.set_double_value(om)
+        for n, c in zip(self._coef, C):
+            n.set_double_value(c)
+        return C
+
+    def _reevaluate(self):
+        """Zero-time step: recompute forces and derivatives at the current state."""
+        self.fdm.suspend_integration()
+        self.fdm.run()
+        self.fdm.resume_integration()
+
+    # ----------------------------------------------------------------- state
+    def _write_ic(self, x: BodyState):
+        f = self.fdm
+        # Order matters near theta = +-90 deg: each setter rebuilds the orientation.
+        f["ic/theta-rad"] = 0.0
+        f["ic/phi-rad"] = x.phi
+        f["ic/psi-true-rad"] = x.psi
+        f["ic/theta-rad"] = x.theta
+        f["ic/h-sl-ft"] = x.h
+        f["ic/u-fps"] = x.u
+        f["ic/v-fps"] = x.v
+        f["ic/w-fps"] = x.w
+        f["ic/p-rad_sec"] = x.p
+        f["ic/q-rad_sec"] = x.q
+        f["ic/r-rad_sec"] = x.r
+
+    def initialize(self, x: BodyState, controls: Controls | dict | None = None) -> None:
+        """Start a flight at state ``x``, with forces consistent with it (no lag)."""
+        if controls is not None:
+            self.set_controls(controls)
+        self._write_ic(x)
+        self._run_ic_consistent()
+
+    def initialize_from_file(self, ic_file, controls: Controls | dict | None = None) -> None:
+        """Start a flight from a JSBSim initialization file (version 1 or 2)."""
+        p = Path(ic_file)
+        if not p.is_file():
+            raise InputError(f"{p}: initialization file does not exist")
+        if controls is not None:
+            self.set_controls(controls)
+        if not self.fdm.load_ic(str(p.resolve()), False):
+            raise InputError(f"{p}: JSBSim could not read the initialization file")
+        self._run_ic_consistent()
+
+    def _run_ic_consistent(self):
+        # run_ic() fills the multistep integrators' derivative history with the derivative
+        # at x0, computed with whatever coefficients were last written.  Run it once to get
+        # the aerodynamic inputs at x0, write C(x0), and run it again so the history (and
+        # the first step) use C(x0).  Without this, AB2/AB4 start from a stale history.
+        self.fdm.run_ic()
+        self.inject()
+        self.fdm.run_ic()
+        self._set_integrators()
+        self.steps = 0
+
+    def state(self) -> BodyState:
+        """The current state (body velocity relative to the air, rates, attitude, altitude)."""
+        g = self.get
+        return BodyState(g("velocities/u-aero-fps"), g("velocities/v-aero-fps"), g("velocities/w-aero-fps"),
+                         g("velocities/p-rad_sec"), g("velocities/q-rad_sec"), g("velocities/r-rad_sec"),
+                         g("attitude/phi-rad"), g("attitude/theta-rad"), g("attitude/psi-rad"),
+                         g("position/h-sl-ft"))
+
+    def derivatives(self, x: BodyState, controls: Controls | dict | None = None) -> StateDerivative:
+        """JSBSim's state derivative at ``x`` without advancing time.
+
+        Sets the state through ``ic/*``, runs the initial condition, writes the coefficients
+        for that state and re-evaluates the forces with a zero-time step (about 30 us).
+        """
+        self.initialize(x, controls)
+        d = [n.get_double_value() for n in self._der]
+        fm = [n.get_double_value() for n in self._frc]
+        C = tuple(n.get_double_value() for n in self._coef)
+        return StateDerivative(*d, forces=tuple(fm[:3]), moments=tuple(fm[3:]), coefficients=C)
+
+    # ----------------------------------------------------------------- flying
+    def step(self) -> None:
+        """Advance one step of ``dt`` with the coefficients evaluated at the new state."""
+        self.fdm.run()
+        self.inject()
+        self._reevaluate()
+        self.steps += 1
+
+    def step_lagged(self) -> None:
+        """The plain loop (look up, write, run): uses C(x_(k-1)) at x_k.  For comparison
+        only; :meth:`step` is the correct one."""
+        self.inject()
+        self.fdm.run()
+        self.steps += 1
+
+    def fly(self, duration: float, channels=None, every: int = 1, progress=None):
+        """Fly ``duration`` seconds from the current state and log channels.
+
+        Parameters
+        ----------
+        duration : float   [s]
+        channels : sequence of str, optional   names from :data:`LOG_CHANNELS` (default all)
+        every : int        log every n-th step (the initial state is always logged)
+        progress : callable(fraction), optional   called about 20 times over the run
+
+        Returns
+        -------
+        spinjsb.timehistory.TimeHistory  in internal units (rad, rad/s, ft/s, ft)
+        """
+        import numpy as np
+
+        from .timehistory import TimeHistory
+
+        names = tuple(channels or LOG_CHANNELS)
+        unknown = [n for n in names if n not in LOG_CHANNELS]
+        if unknown:
+            raise InputError(f"unknown log channel(s) {', '.join(unknown)} (known: {', '.join(LOG_CHANNELS)})")
+        nodes = tuple(self.node(LOG_CHANNELS[n][0]) for n in names)
+        nsteps = int(round(duration / self.dt))
+        nlog = nsteps // every + 1
+        data = np.empty((nlog, len(names)))
+        t = np.empty(nlog)
+        tnode = self.node("simulation/sim-time-sec")
+        t0 = tnode.get_double_value()
+        row = 0
+        data[row] = [n.get_double_value() for n in nodes]
+        t[row] = t0
+        tick = max(1, nsteps // 20)
+        step = self.step
+        for k in range(1, nsteps + 1):
+            step()
+            if k % every == 0:
+                row += 1
+                data[row] = [n.get_double_value() for n in nodes]
+                t[row] = tnode.get_double_value()
+            if progress is not None and k % tick == 0:
+                progress(k / nsteps)
+        counts = dict(getattr(self.aero, "clamp_counts", {}) or {})
+        meta = {"dt_s": self.dt, "integrators": dict(self.integrators), "jsbsim": JSBSIM_VERSION,
+                "aircraft": self.aircraft.name, "lookup_clamps": counts,
+                "aero_kind": getattr(self.aero, "kind", None)}
+        return TimeHistory(time=t[: row + 1] - t0, channels={n: data[: row + 1, i] for i, n in enumerate(names)},
+                           source=f"JSBSim {JSBSIM_VERSION} {self.aircraft.name}", meta=meta)
+
+    def close(self):
+        """Release the JSBSim instance and the temporary folder."""
+        self.fdm = None
+        if self._tmp is not None:
+            self._tmp.cleanup()
+            self._tmp = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
