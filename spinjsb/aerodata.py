@@ -492,14 +492,19 @@ class AeroModel:
         self._rot = _Grid([db.rotary[c] for c in COEFFS])
         self._inc = {}
         for ctl, settings in db.increments.items():
-            defls = sorted(settings)
-            self._inc[ctl] = ([d for d in defls], [_Grid([settings[d][c] for c in COEFFS]) for d in defls])
+            # breakpoints in deflection: the tabulated settings plus the implicit zero
+            pts = sorted(set(settings) | {0.0})
+            grids = [None if d == 0.0 else _Grid([settings[d][c] for c in COEFFS]) for d in pts]
+            self._inc[ctl] = (pts, grids, pts[0], pts[-1])
         self._osc = None
         if kind == "rotary-oscillatory" and db.oscillatory:
             # all derivatives on one grid if they share it; otherwise one grid each
             names = [d for d in OSC_DERIVS if d in db.oscillatory]
             self._osc = [(names_i, _Grid([db.oscillatory[d] for d in names_i]))
                          for names_i in self._group_by_grid(names)]
+            # hot path: each derivative as (coefficient index, rate index) -> Cl/Cm/Cn x p/q/r
+            self._osc_terms = [(g, [(3 + "lmn".index(d[1]), "pqr".index(d[2])) for d in names_i])
+                               for names_i, g in self._osc]
 
     def _group_by_grid(self, names):
         groups = []
@@ -539,71 +544,49 @@ class AeroModel:
             j, fj = self._locate(g.axes[1], xs[1])
             k, fk = self._locate(g.axes[2], xs[2])
             s0, s1 = st[0], st[1]
-            base = i * s0 + j * s1 + k * m
-            out = [0.0] * m
-            for w, off in (((1 - fi) * (1 - fj) * (1 - fk), 0), ((1 - fi) * (1 - fj) * fk, m),
-                           ((1 - fi) * fj * (1 - fk), s1), ((1 - fi) * fj * fk, s1 + m),
-                           (fi * (1 - fj) * (1 - fk), s0), (fi * (1 - fj) * fk, s0 + m),
-                           (fi * fj * (1 - fk), s0 + s1), (fi * fj * fk, s0 + s1 + m)):
-                if w:
-                    o = base + off
-                    for c in range(m):
-                        out[c] += w * flat[o + c]
-            return out
+            o = i * s0 + j * s1 + k * m
+            gi, gj, gk = 1.0 - fi, 1.0 - fj, 1.0 - fk
+            w0, w1, w2, w3 = gi * gj * gk, gi * gj * fk, gi * fj * gk, gi * fj * fk
+            w4, w5, w6, w7 = fi * gj * gk, fi * gj * fk, fi * fj * gk, fi * fj * fk
+            o1, o2, o3 = o + m, o + s1, o + s1 + m
+            o4, o5, o6, o7 = o + s0, o + s0 + m, o + s0 + s1, o + s0 + s1 + m
+            return [w0 * flat[o + c] + w1 * flat[o1 + c] + w2 * flat[o2 + c] + w3 * flat[o3 + c]
+                    + w4 * flat[o4 + c] + w5 * flat[o5 + c] + w6 * flat[o6 + c] + w7 * flat[o7 + c]
+                    for c in range(m)]
         if g.ndim == 2:
             i, fi = self._locate(g.axes[0], xs[0])
             j, fj = self._locate(g.axes[1], xs[1])
             s0 = st[0]
-            base = i * s0 + j * m
-            out = [0.0] * m
-            for w, off in (((1 - fi) * (1 - fj), 0), ((1 - fi) * fj, m),
-                           (fi * (1 - fj), s0), (fi * fj, s0 + m)):
-                if w:
-                    o = base + off
-                    for c in range(m):
-                        out[c] += w * flat[o + c]
-            return out
+            o = i * s0 + j * m
+            gi, gj = 1.0 - fi, 1.0 - fj
+            w0, w1, w2, w3 = gi * gj, gi * fj, fi * gj, fi * fj
+            o1, o2, o3 = o + m, o + s0, o + s0 + m
+            return [w0 * flat[o + c] + w1 * flat[o1 + c] + w2 * flat[o2 + c] + w3 * flat[o3 + c]
+                    for c in range(m)]
         i, fi = self._locate(g.axes[0], xs[0])
         base = i * m
         return [(1 - fi) * flat[base + c] + fi * flat[base + m + c] for c in range(m)]
 
     def _control(self, ctl, defl_deg, xs, out):
-        defls, grids = self._inc[ctl]
-        # breakpoints in deflection: the tabulated ones plus the implicit zero
+        pts, grids, lo, hi = self._inc[ctl]
         # round-off beyond a tabulated setting (limits converted rad -> deg) is the setting
-        for d in defls:
-            if abs(defl_deg - d) <= 1e-9 * abs(d):
-                defl_deg = d
-        if defl_deg > 0:
-            pos = [d for d in defls if d > 0]
-            if not pos or defl_deg > pos[-1]:
-                top = pos[-1] if pos else 0.0
-                if self.policy == "raise" or not pos:
+        if defl_deg > hi or defl_deg < lo:
+            edge = hi if defl_deg > hi else lo
+            if abs(defl_deg - edge) > 1e-9 * abs(edge):
+                if self.policy == "raise" or edge == 0.0:
                     raise LookupRangeError(
                         f"{self.db.source or self.db.name}: {ctl} = {defl_deg:.4g} deg outside the "
-                        f"tabulated settings (0..{top:g} deg)")
+                        f"tabulated settings ({lo:g}..{hi:g} deg)")
                 self.clamp_counts[ctl] = self.clamp_counts.get(ctl, 0) + 1
-                defl_deg = top
-        else:
-            neg = [d for d in defls if d < 0]
-            if not neg or defl_deg < neg[0]:
-                bot = neg[0] if neg else 0.0
-                if self.policy == "raise" or not neg:
-                    raise LookupRangeError(
-                        f"{self.db.source or self.db.name}: {ctl} = {defl_deg:.4g} deg outside the "
-                        f"tabulated settings ({bot:g}..0 deg)")
-                self.clamp_counts[ctl] = self.clamp_counts.get(ctl, 0) + 1
-                defl_deg = bot
-        pts = sorted(set(defls) | {0.0})
+            defl_deg = edge
         k = bisect_right(pts, defl_deg) - 1
         if k >= len(pts) - 1:
             k = len(pts) - 2
         d0, d1 = pts[k], pts[k + 1]
         f = (defl_deg - d0) / (d1 - d0)
-        for d, w in ((d0, 1.0 - f), (d1, f)):
-            if d == 0.0 or w == 0.0:
+        for g, w in ((grids[k], 1.0 - f), (grids[k + 1], f)):
+            if g is None or w == 0.0:
                 continue
-            g = grids[defls.index(d)]
             vals = self._lookup(g, xs[: g.ndim])
             for c in range(6):
                 out[c] += w * vals[c]
@@ -656,18 +639,22 @@ class AeroModel:
         ca, sa, cb, sb = math.cos(alpha), math.sin(alpha), math.cos(beta), math.sin(beta)
         vx, vy, vz = ca * cb, sb, sa * cb
         om = p * vx + q * vy + r * vz
-        b = self.b
-        out = list(self.rotary(alpha * _RAD2DEG, om * b / (2.0 * V), beta * _RAD2DEG,
-                               elevator * _RAD2DEG, rudder * _RAD2DEG, aileron * _RAD2DEG))
+        kb = self.b / (2.0 * V)
+        a_deg, b_deg = alpha * _RAD2DEG, beta * _RAD2DEG
+        xs = (a_deg, om * kb, b_deg)
+        out = self._lookup(self._rot, xs)
+        for ctl, d in (("elevator", elevator), ("rudder", rudder), ("aileron", aileron)):
+            if d:
+                if ctl not in self._inc:
+                    raise LookupRangeError(
+                        f"{self.db.source or self.db.name}: no {ctl} data, but {ctl} = {d * _RAD2DEG:.4g} deg requested")
+                self._control(ctl, d * _RAD2DEG, xs, out)
         if self._osc:
-            d = self.oscillatory_derivatives(alpha * _RAD2DEG, beta * _RAD2DEG)
-            kb = b / (2.0 * V)
-            ph = (p - om * vx) * kb
-            qh = (q - om * vy) * self.cbar / (2.0 * V)
-            rh = (r - om * vz) * kb
-            out[3] += d["Clp"] * ph + d["Clq"] * qh + d["Clr"] * rh
-            out[4] += d["Cmp"] * ph + d["Cmq"] * qh + d["Cmr"] * rh
-            out[5] += d["Cnp"] * ph + d["Cnq"] * qh + d["Cnr"] * rh
+            rates = ((p - om * vx) * kb, (q - om * vy) * self.cbar / (2.0 * V), (r - om * vz) * kb)
+            for g, terms in self._osc_terms:
+                vals = self._lookup(g, (a_deg, b_deg)[: g.ndim])
+                for v, (ci, ri) in zip(vals, terms):
+                    out[ci] += v * rates[ri]
         return tuple(out)
 
     @staticmethod

@@ -37,7 +37,7 @@ from __future__ import annotations
 import math
 import os
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable, Mapping, Sequence
 
@@ -379,7 +379,7 @@ class ChannelMetrics:
     name, kind, unit : str
         Channel, its physical kind, its internal unit.
     mean_sim, mean_flight : float
-        Window means.
+        Window means (of the unwrapped heading for ``psi``).
     mean_diff : float
         ``mean(sim - flight)``.
     rms_diff : float
@@ -475,7 +475,7 @@ class Comparison:
         """Fixed-width text table; angles in deg, rates in deg/s, speeds in ft/s."""
         cols = ["channel", "unit", "mean sim", "mean flt", "mean diff", "rms diff", "max diff",
                 "Theil U", "f sim Hz", "f flt Hz", "amp sim", "amp flt", "band", "result"]
-        widths = [12, 6] + [10] * 11 + [7]
+        widths = [12, 6] + [9] * 11 + [6]
 
         def fmt(v, factor=1.0, digits=3):
             if v is None or not math.isfinite(v):
@@ -488,7 +488,7 @@ class Comparison:
             unit, k, _ = _DISPLAY[m.kind]
             result = "-" if m.passed is None else ("PASS" if m.passed else "FAIL")
             rows.append([m.name, unit, fmt(m.mean_sim, k), fmt(m.mean_flight, k), fmt(m.mean_diff, k),
-                         fmt(m.rms_diff, k), fmt(m.max_abs_diff, k), fmt(m.theil_u),
+                         fmt(m.rms_diff, k), fmt(m.max_abs_diff, k), fmt(m.theil_u, digits=4),
                          fmt(m.freq_sim_hz), fmt(m.freq_flight_hz), fmt(m.amp_sim, k),
                          fmt(m.amp_flight, k), fmt(m.band, k), result])
         widths = [max(w, len(c), *(len(r[i]) for r in rows)) for i, (w, c) in enumerate(zip(widths, cols))]

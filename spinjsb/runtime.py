@@ -27,7 +27,6 @@ from __future__ import annotations
 import math
 import os
 import tempfile
-from dataclasses import dataclass
 from pathlib import Path
 
 os.environ.setdefault("JSBSIM_DEBUG", "0")  # no start-up banner
@@ -36,6 +35,8 @@ import jsbsim  # noqa: E402  (the only import of jsbsim in the package)
 from .aircraft import AircraftData, load_aircraft  # noqa: E402
 from .errors import InputError  # noqa: E402
 from .paths import DEFAULT_AIRCRAFT, aircraft_dir  # noqa: E402
+from .icfile import write_ic_file  # noqa: E402
+from .scripts import parse_script  # noqa: E402
 from .state import BodyState, Controls, StateDerivative  # noqa: E402
 
 __all__ = ["SpinSim", "DEFAULT_DT", "DEFAULT_INTEGRATORS", "LOG_CHANNELS", "write_ic_file",
@@ -91,57 +92,6 @@ _CMD_PROPS = {"aileron": "fcs/aileron-cmd-norm", "elevator": "fcs/elevator-cmd-n
               "rudder": "fcs/rudder-cmd-norm"}
 
 
-def write_ic_file(path, state: BodyState, name: str = "spin", comment: str = "",
-                  latitude_deg: float = 0.0, longitude_deg: float = 0.0) -> Path:
-    """Write a JSBSim version-2 initialization file for a body state (atomically).
-
-    The file sets the planet rotation rate to zero (the project's convention), the position,
-    the 3-2-1 attitude relative to the local frame, the body velocity and the body rates.
-    """
-    path = Path(path)
-    s = state
-    text = f"""<?xml version="1.0"?>
-<!-- {comment or 'written by spinjsb'} -->
-<initialize name="{name}" version="2.0">
-  <planet_rotation_rate unit="RAD"> 0.0 </planet_rotation_rate>
-  <position frame="ECEF">
-    <latitude unit="DEG" type="geodetic"> {latitude_deg!r} </latitude>
-    <longitude unit="DEG"> {longitude_deg!r} </longitude>
-    <altitudeMSL unit="FT"> {s.h!r} </altitudeMSL>
-  </position>
-  <orientation unit="RAD" frame="LOCAL">
-    <roll> {s.phi!r} </roll>
-    <pitch> {s.theta!r} </pitch>
-    <yaw> {s.psi!r} </yaw>
-  </orientation>
-  <velocity unit="FT/SEC" frame="BODY">
-    <x> {s.u!r} </x>
-    <y> {s.v!r} </y>
-    <z> {s.w!r} </z>
-  </velocity>
-  <attitude_rate unit="RAD/SEC" frame="BODY">
-    <roll> {s.p!r} </roll>
-    <pitch> {s.q!r} </pitch>
-    <yaw> {s.r!r} </yaw>
-  </attitude_rate>
-</initialize>
-"""
-    tmp = path.with_name(f".{path.name}.tmp")
-    try:
-        tmp.write_text(text)
-        tmp.replace(path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
-    return path
-
-
-@dataclass(frozen=True)
-class _Log:
-    names: tuple
-    nodes: tuple
-
-
 class SpinSim:
     """One JSBSim instance flying the spin aircraft with Python aerodynamics.
 
@@ -164,13 +114,18 @@ class SpinSim:
     """
 
     def __init__(self, aero=None, aircraft: str = DEFAULT_AIRCRAFT, aircraft_path=None,
-                 dt: float = DEFAULT_DT, integrators: dict | None = None, workdir=None):
+                 dt: float = DEFAULT_DT, integrators: dict | None = None, workdir=None,
+                 script=None):
         if not dt > 0:
             raise InputError(f"integration step dt must be positive, got {dt}")
         self.aero = aero
         self.dt = float(dt)
         self.integrators = dict(DEFAULT_INTEGRATORS if integrators is None else integrators)
         adir = Path(aircraft_path) if aircraft_path is not None else aircraft_dir()
+        self.script = None
+        if script is not None:
+            self.script = parse_script(script)
+            aircraft = self.script.aircraft
         afile = adir / aircraft / f"{aircraft}.xml"
         self.aircraft: AircraftData = load_aircraft(afile)  # validates the file, one-line errors
         self._tmp = None
@@ -181,7 +136,11 @@ class SpinSim:
         self.fdm = jsbsim.FGFDMExec(str(self.workdir), None)
         self.fdm.set_debug_level(0)
         self.fdm.set_aircraft_path(str(adir.resolve()))
-        if not self.fdm.load_model(aircraft):
+        if self.script is not None:
+            if not self.fdm.load_script(str(self.script.path)):
+                raise InputError(f"{self.script.path}: JSBSim could not load the script")
+            self.dt = self.fdm.get_delta_t()
+        elif not self.fdm.load_model(aircraft):
             raise InputError(f"{afile}: JSBSim could not load the aircraft")
         self.fdm.set_dt(self.dt)
         self.pm = self.fdm.get_property_manager()
@@ -192,6 +151,14 @@ class SpinSim:
         self._der = tuple(self.node(p) for p in _DERIV_PROPS)
         self._frc = tuple(self.node(p) for p in _FORCE_PROPS)
         self._cmd = {k: self.node(p) for k, p in _CMD_PROPS.items()}
+        if self.script is not None:
+            missing = [p for p in self.script.properties if not self.pm.hasNode(p)]
+            if missing:
+                raise InputError(f"{self.script.path}: names propert{'y' if len(missing) == 1 else 'ies'} "
+                                 f"the aircraft does not have: {', '.join(missing)}")
+            self._set_integrators()
+            self._run_ic_consistent()
+            return
         # Earth rotation off, once; JSBSim keeps it for later ic/* initializations.
         ic0 = write_ic_file(self.workdir / "_spinjsb_init.xml",
                             BodyState(100.0, 0.0, 0.0, 0.0, 0.0, 0.0, h=6000.0),
@@ -337,7 +304,7 @@ class SpinSim:
         self.fdm.run()
         self.steps += 1
 
-    def fly(self, duration: float, channels=None, every: int = 1, progress=None):
+    def fly(self, duration: float, channels=None, every: int = 1, progress=None, output=None):
         """Fly ``duration`` seconds from the current state and log channels.
 
         Parameters
@@ -346,45 +313,77 @@ class SpinSim:
         channels : sequence of str, optional   names from :data:`LOG_CHANNELS` (default all)
         every : int        log every n-th step (the initial state is always logged)
         progress : callable(fraction), optional   called about 20 times over the run
+        output : path, optional   also write the log as CSV (units in the header)
 
         Returns
         -------
         spinjsb.timehistory.TimeHistory  in internal units (rad, rad/s, ft/s, ft)
         """
+        t0 = self.get("simulation/sim-time-sec")
+        return self._fly_until(t0 + duration, channels, every, progress, output, script=False)
+
+    def _fly_until(self, t_end, channels, every, progress, output, script):
         import numpy as np
 
-        from .timehistory import TimeHistory
+        from .timehistory import TimeHistory, write_csv
 
         names = tuple(channels or LOG_CHANNELS)
         unknown = [n for n in names if n not in LOG_CHANNELS]
         if unknown:
             raise InputError(f"unknown log channel(s) {', '.join(unknown)} (known: {', '.join(LOG_CHANNELS)})")
         nodes = tuple(self.node(LOG_CHANNELS[n][0]) for n in names)
-        nsteps = int(round(duration / self.dt))
-        nlog = nsteps // every + 1
-        data = np.empty((nlog, len(names)))
-        t = np.empty(nlog)
         tnode = self.node("simulation/sim-time-sec")
         t0 = tnode.get_double_value()
-        row = 0
-        data[row] = [n.get_double_value() for n in nodes]
-        t[row] = t0
+        nsteps = int(round((t_end - t0) / self.dt))
+        if nsteps < 1:
+            raise InputError(f"nothing to fly: end time {t_end:g} s is not after {t0:g} s")
+        rows = [[n.get_double_value() for n in nodes]]
+        t = [t0]
         tick = max(1, nsteps // 20)
-        step = self.step
+        fdm, inject, reeval = self.fdm, self.inject, self._reevaluate
         for k in range(1, nsteps + 1):
-            step()
-            if k % every == 0:
-                row += 1
-                data[row] = [n.get_double_value() for n in nodes]
-                t[row] = tnode.get_double_value()
+            alive = fdm.run()
+            inject()
+            reeval()
+            self.steps += 1
+            if k % every == 0 or not alive:
+                rows.append([n.get_double_value() for n in nodes])
+                t.append(tnode.get_double_value())
             if progress is not None and k % tick == 0:
                 progress(k / nsteps)
+            if script and not alive:
+                break
+        data = np.array(rows)
         counts = dict(getattr(self.aero, "clamp_counts", {}) or {})
         meta = {"dt_s": self.dt, "integrators": dict(self.integrators), "jsbsim": JSBSIM_VERSION,
                 "aircraft": self.aircraft.name, "lookup_clamps": counts,
                 "aero_kind": getattr(self.aero, "kind", None)}
-        return TimeHistory(time=t[: row + 1] - t0, channels={n: data[: row + 1, i] for i, n in enumerate(names)},
-                           source=f"JSBSim {JSBSIM_VERSION} {self.aircraft.name}", meta=meta)
+        if self.script is not None:
+            meta["script"] = str(self.script.path)
+        th = TimeHistory(time=np.array(t), channels={n: data[:, i] for i, n in enumerate(names)},
+                         source=f"JSBSim {JSBSIM_VERSION} {self.aircraft.name}", meta=meta)
+        if output is not None:
+            write_csv(th, output)
+        return th
+
+    def run_script(self, end: float | None = None, output=None, channels=None, every: int = 1,
+                   progress=None):
+        """Run the loaded script to its end (or ``end`` seconds) with the aerodynamics attached.
+
+        Parameters
+        ----------
+        end : float, optional     stop time [s] (default: the script's own end time)
+        output : path, optional   CSV log of the standard channels (atomically written)
+        channels, every, progress : as in :meth:`fly`
+
+        Returns
+        -------
+        spinjsb.timehistory.TimeHistory
+        """
+        if self.script is None:
+            raise InputError("run_script needs a SpinSim made with script=...")
+        t_end = self.script.end if end is None else float(end)
+        return self._fly_until(t_end, channels, every, progress, output, script=True)
 
     def close(self):
         """Release the JSBSim instance and the temporary folder."""

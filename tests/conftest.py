@@ -1,0 +1,36 @@
+"""Shared fixtures: small analytic data bases and JSBSim instances in their own folders."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from spinjsb.aerodata import COEFFS, make_database
+
+
+def analytic_database(alpha_step=5.0, lam_step=0.1):
+    """A smooth, physically shaped data base (not the bundled estimate) for tests.
+
+    Forces: normal force -1.2 sin(alpha); moments restoring in alpha and beta, Cn pro-spin
+    below lambda 0.6 and damping above.  Control increments are small constants.
+    """
+    a = np.arange(0.0, 90.0 + 1e-9, alpha_step)
+    lam = np.round(np.arange(-0.9, 0.9 + 1e-9, lam_step), 10)
+    b = np.array([-10.0, -5.0, 0.0, 5.0, 10.0])
+    A, L, B = np.meshgrid(np.radians(a), lam, np.radians(b), indexing="ij")
+    s = np.sin(A)
+    rot = {"CX": -0.1 * np.cos(A), "CY": -0.3 * B, "CZ": -1.2 * s,
+           "Cl": -0.05 * L - 0.1 * B, "Cm": -1.5 * s * (1 + L ** 2) + 0.6,
+           "Cn": 0.02 * (0.6 - L) * s + 0.05 * B}
+    na, nl = len(a), len(lam)
+    inc = {"rudder": {25.0: {c: np.full((na, nl), 0.002) for c in COEFFS}},
+           "elevator": {-25.0: {c: np.full((na, nl), 0.003) for c in COEFFS}}}
+    osc = {"Clp": -0.3 * np.ones(na), "Cmq": -5.0 * np.ones(na), "Cnr": -0.1 * np.ones(na)}
+    return make_database(name="analytic-test", provenance="analytic test tables (tests/conftest.py)",
+                         alpha_deg=a, lambda_=lam, beta_deg=b, rotary=rot, increments=inc,
+                         osc_alpha_deg=a, oscillatory=osc,
+                         reference={"span_ft": 24.46, "chord_ft": 4.0, "area_ft2": 98.11, "cg_mac": 0.255})
+
+
+@pytest.fixture
+def analytic_db():
+    return analytic_database()

@@ -1,0 +1,155 @@
+"""Data base format, loader, lookups and the rotary/oscillatory resolution (METHOD.md sec. 2)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from spinjsb.aerodata import (COEFFS, AeroModel, load_database, make_database, write_database)
+from spinjsb.errors import InputError, LookupRangeError
+
+
+def linear_db():
+    """Each coefficient linear in alpha, lambda and beta: multilinear interpolation is exact."""
+    a = np.array([0.0, 20.0, 45.0, 70.0, 90.0])          # deliberately non-uniform
+    lam = np.array([-0.9, -0.3, 0.0, 0.4, 0.9])
+    b = np.array([-10.0, 0.0, 10.0])
+    A, L, B = np.meshgrid(a, lam, b, indexing="ij")
+    rot = {c: (i + 1) * 0.01 * A + (i - 2) * L + 0.02 * (i + 1) * B for i, c in enumerate(COEFFS)}
+    inc = {"rudder": {25.0: {c: 0.001 * (i + 1) * A[:, :, 0] + 0.1 * L[:, :, 0] for i, c in enumerate(COEFFS)}}}
+    osc = {"Clp": -0.1 - 0.001 * a, "Cmq": -4.0 + 0.01 * a}
+    return make_database(name="linear", provenance="test", alpha_deg=a, lambda_=lam, beta_deg=b,
+                         rotary=rot, increments=inc, osc_alpha_deg=a, oscillatory=osc,
+                         reference={"span_ft": 24.46, "chord_ft": 4.0})
+
+
+def expected(i, alpha, lam, beta):
+    return (i + 1) * 0.01 * alpha + (i - 2) * lam + 0.02 * (i + 1) * beta
+
+
+@pytest.fixture
+def lin(tmp_path):
+    p = write_database(linear_db(), tmp_path / "lin.xml")
+    return load_database(p)
+
+
+def test_exact_at_grid_points_and_linear_between(lin):
+    m = AeroModel(lin)
+    # grid points: values written with 6 significant digits, so compare to that precision
+    for alpha, lam, beta in [(20.0, -0.3, 0.0), (90.0, 0.9, 10.0), (0.0, -0.9, -10.0)]:
+        got = m.rotary(alpha, lam, beta)
+        for i in range(6):
+            assert got[i] == pytest.approx(expected(i, alpha, lam, beta), rel=1e-6, abs=1e-9)
+    rng = np.random.default_rng(1)
+    for _ in range(50):
+        alpha, lam, beta = rng.uniform(0, 90), rng.uniform(-0.9, 0.9), rng.uniform(-10, 10)
+        got = m.rotary(alpha, lam, beta)
+        for i in range(6):
+            # a function linear in each axis is reproduced by multilinear interpolation
+            # up to the 6-digit rounding of the tabulated values (<= 5e-6 relative)
+            assert got[i] == pytest.approx(expected(i, alpha, lam, beta), rel=1e-5, abs=1e-6)
+
+
+def test_control_increment_linear_in_deflection(lin):
+    m = AeroModel(lin)
+    base = m.rotary(50.0, 0.2, 0.0)
+    full = m.rotary(50.0, 0.2, 0.0, rudder_deg=25.0)
+    half = m.rotary(50.0, 0.2, 0.0, rudder_deg=12.5)
+    for i in range(6):
+        assert full[i] - base[i] == pytest.approx(0.001 * (i + 1) * 50.0 + 0.02, rel=1e-5)
+        assert half[i] - base[i] == pytest.approx(0.5 * (full[i] - base[i]), rel=1e-9)
+
+
+def test_out_of_range_policy(lin):
+    with pytest.raises(LookupRangeError, match="lambda"):
+        AeroModel(lin, policy="raise").rotary(45.0, 1.2, 0.0)
+    m = AeroModel(lin, policy="clamp")
+    assert m.rotary(45.0, 1.2, 0.0) == m.rotary(45.0, 0.9, 0.0)
+    assert m.clamp_counts == {"lambda": 1}
+    # no data for a left rudder: explicit error, not a silent extrapolation
+    with pytest.raises(LookupRangeError, match="rudder"):
+        AeroModel(lin).rotary(45.0, 0.2, 0.0, rudder_deg=-10.0)
+    with pytest.raises(LookupRangeError, match="elevator"):
+        AeroModel(lin).rotary(45.0, 0.2, 0.0, elevator_deg=-10.0)
+
+
+def test_resolution_identities(lin):
+    m = AeroModel(lin)
+    alpha, beta, V = math.radians(65.0), math.radians(4.0), 90.0
+    v = (math.cos(alpha) * math.cos(beta), math.sin(beta), math.sin(alpha) * math.cos(beta))
+    om = 4.2
+    # rotation purely about the velocity vector leaves no oscillatory part
+    Om, ss, osc = AeroModel.resolve(alpha, beta, om * v[0], om * v[1], om * v[2])
+    assert Om == pytest.approx(om, rel=1e-15)
+    assert max(abs(x) for x in osc) < 1e-15
+    # so the rotary-oscillatory and pure rotary models agree exactly there
+    ro = m.coefficients(alpha, beta, V, om * v[0], om * v[1], om * v[2])
+    r = AeroModel(lin, kind="rotary").coefficients(alpha, beta, V, om * v[0], om * v[1], om * v[2])
+    assert ro == pytest.approx(r, abs=1e-14)
+    # a rate normal to V is all oscillatory
+    n = (-math.sin(alpha), 0.0, math.cos(alpha))      # perpendicular to v
+    Om, ss, osc = AeroModel.resolve(alpha, beta, 2.0 * n[0], 2.0 * n[1], 2.0 * n[2])
+    assert abs(Om) < 1e-15
+    assert osc == pytest.approx((2.0 * n[0], 2.0 * n[1], 2.0 * n[2]), abs=1e-15)
+    # and its moments are the oscillatory derivatives times the nondimensional rates
+    c = m.coefficients(alpha, beta, V, 2.0 * n[0], 2.0 * n[1], 2.0 * n[2])
+    c0 = m.rotary(65.0, 0.0, 4.0)
+    d = m.oscillatory_derivatives(65.0)
+    ph = 2.0 * n[0] * 24.46 / (2 * V)
+    assert c[3] - c0[3] == pytest.approx(d["Clp"] * ph, rel=1e-12)
+    assert c[4] - c0[4] == pytest.approx(0.0, abs=1e-15)  # q_osc = 0 here, Cmp absent
+
+
+def test_roundtrip_write_load(tmp_path, analytic_db):
+    p1 = write_database(analytic_db, tmp_path / "a.xml")
+    db1 = load_database(p1)
+    p2 = write_database(db1, tmp_path / "b.xml")
+    assert p1.read_text() == p2.read_text()  # a fixed point after the first rounding
+
+
+def _write(tmp_path, text, name="bad.xml"):
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+def test_bad_files(tmp_path, analytic_db):
+    good = write_database(analytic_db, tmp_path / "good.xml").read_text()
+    with pytest.raises(InputError, match="does not exist"):
+        load_database(tmp_path / "nope.xml")
+    with pytest.raises(InputError, match="malformed XML"):
+        load_database(_write(tmp_path, good[:500]))
+    with pytest.raises(InputError, match="unknown coefficient 'Cz2'"):
+        load_database(_write(tmp_path, good.replace('<coefficient name="Cn">', '<coefficient name="Cz2">', 1)))
+    a = good.index('<coefficient name="Cn">')
+    b = good.index("</coefficient>", a) + len("</coefficient>")
+    with pytest.raises(InputError, match="rotary: missing coefficient.*Cn"):
+        load_database(_write(tmp_path, good[:a] + good[b:]))
+    # NaN in a table: names the table and the point
+    lines = good.splitlines(keepends=True)
+    first = next(n for n, ln in enumerate(lines) if "<tableData breakPoint=" in ln) + 2  # first data row
+    tok = lines[first].split()
+    lines_nan = list(lines)
+    lines_nan[first] = " ".join([tok[0], "nan"] + tok[2:]) + "\n"
+    with pytest.raises(InputError, match="rotary CX.*non-finite value at alpha_deg=0"):
+        load_database(_write(tmp_path, "".join(lines_nan)))
+    # wrong shape: drop one value from a row
+    lines_short = list(lines)
+    lines_short[first] = " ".join(tok[:-1]) + "\n"
+    with pytest.raises(InputError, match="values, expected"):
+        load_database(_write(tmp_path, "".join(lines_short)))
+    with pytest.raises(InputError, match="unknown control"):
+        load_database(_write(tmp_path, good.replace('control="rudder"', 'control="flaps"')))
+    for msg in ("bad.xml",):
+        try:
+            load_database(_write(tmp_path, good.replace('control="rudder"', 'control="flaps"')))
+        except InputError as exc:
+            assert msg in str(exc) and "\n" not in str(exc)
+
+
+def test_unknown_kind_and_policy(analytic_db):
+    with pytest.raises(InputError, match="unknown aerodynamic model"):
+        AeroModel(analytic_db, kind="magic")
+    with pytest.raises(InputError, match="policy"):
+        AeroModel(analytic_db, policy="extrapolate")
