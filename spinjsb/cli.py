@@ -184,19 +184,39 @@ def cmd_sensitivity(args):
     return 0
 
 
-def cmd_simulate(args):
-    from .simulate import simulate_from_trim
-    out = Path(args.out)
+def _check_out(path, what="output"):
+    out = Path(path)
     if out.exists() and out.is_dir():
-        raise InputError(f"{out}: is a folder; give a CSV file name")
+        raise InputError(f"{out}: is a folder; give a file name for the {what}")
     if not out.parent.is_dir():
-        raise InputError(f"{out.parent}: output folder does not exist")
+        raise InputError(f"{out.parent}: {what} folder does not exist")
+    return out
+
+
+def cmd_simulate(args):
+    out = _check_out(args.out, "CSV log")
+    png = _check_out(args.png, "figure") if args.png else None
     model = _model(args, policy="clamp")
-    res = simulate_from_trim(model, controls=_controls(args), duration=args.duration,
-                             perturb_alpha_deg=args.perturb_alpha_deg, altitude_ft=args.altitude_ft,
-                             csv=out, png=Path(args.png) if args.png else None,
-                             progress=_progress("simulate"))
-    print(res if isinstance(res, str) else f"wrote {out}")
+    controls = _controls(args)
+    if args.ic:
+        from .runtime import SpinSim
+        sim = SpinSim(model, dt=args.dt)
+        sim.initialize_from_file(args.ic, controls)
+        th = sim.fly(args.duration, progress=_progress("simulate"))
+        if png is not None:
+            from ._plots_timehist import plot_time_histories
+            plot_time_histories({args.aero: th}, png)
+    else:
+        from .simulate import simulate_from_trim
+        th = simulate_from_trim(model, controls=controls, duration=args.duration,
+                                perturb_alpha_deg=args.perturb_alpha_deg, altitude_ft=args.altitude_ft,
+                                dt=args.dt, png=png, progress=_progress("simulate"))
+    from .timehistory import write_csv
+    write_csv(th, out)
+    clamps = th.meta.get("lookup_clamps") or {}
+    print(f"wrote {out}" + (f" and {png}" if png else "")
+          + f": {len(th.time)} rows over {th.time[-1] - th.time[0]:.2f} s, model {args.aero}, dt {th.meta.get('dt_s', 0):.5f} s"
+          + (f"; table lookups clamped at the data's edge: {clamps}" if clamps else ""))
     return 0
 
 
@@ -287,6 +307,9 @@ def build_parser():
     _common(p)
     p.add_argument("--duration", type=float, default=10.0, help="[s] (default 10)")
     p.add_argument("--perturb-alpha-deg", type=float, default=5.0, help="alpha perturbation [deg] (default 5)")
+    p.add_argument("--ic", default=None, metavar="FILE",
+                   help="start from a JSBSim initialization file instead of the trim (no perturbation added)")
+    p.add_argument("--dt", type=float, default=1.0 / 120.0, help="integration step [s] (default 1/120)")
     p.add_argument("--out", default="spin.csv", help="CSV log (default spin.csv)")
     p.add_argument("--png", default=None, help="seven-panel figure (PNG)")
     p.set_defaults(func=cmd_simulate)

@@ -10,6 +10,8 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from .errors import InputError
+
 __all__ = ["DEFAULT_AIRCRAFT", "aircraft_dir", "scripts_dir", "aircraft_file", "bundled_aero_data"]
 
 DEFAULT_AIRCRAFT = "lowwing_t4"
@@ -25,11 +27,14 @@ def _root_candidates():
 
 
 def _find(sub: str) -> Path:
+    # the root is the first candidate that holds the bundled aircraft
     for root in _root_candidates():
-        d = root / sub
-        if (d / DEFAULT_AIRCRAFT).is_dir() or (sub == "scripts_xml" and d.is_dir() and any(d.glob("*.xml"))):
-            return d
-    raise FileNotFoundError(f"spinjsb: cannot find the '{sub}' folder (looked beside and inside {_PKG})")
+        if (root / "aircraft" / DEFAULT_AIRCRAFT).is_dir():
+            d = root / sub
+            if d.is_dir():
+                return d
+            break
+    raise InputError(f"spinjsb: cannot find the {sub!r} folder (looked beside and inside {_PKG})")
 
 
 def aircraft_dir() -> Path:

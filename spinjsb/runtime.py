@@ -247,6 +247,30 @@ class SpinSim:
         self._write_ic(x)
         self._run_ic_consistent()
 
+    def initialize_spin(self, alpha_p: float, chi: float, phi: float, omega: float, radius: float,
+                        vz: float, h: float, controls: Controls | dict | None = None,
+                        psi_s: float = 0.0) -> BodyState:
+        """Start a flight on a helix given in spin-axis terms (METHOD.md section 3).
+
+        Parameters
+        ----------
+        alpha_p, chi, phi : float   spin-axis angles [rad] (spinjsb.frames)
+        omega : float               spin rate about the vertical [rad/s], > 0 right spin
+        radius, vz : float          spin radius [ft] and descent speed [ft/s]
+        h : float                   altitude [ft]
+        psi_s : float               heading of the spin frame [rad]
+
+        Returns
+        -------
+        BodyState  the state it started from
+        """
+        from .frames import steady_spin_state
+
+        s = steady_spin_state(alpha_p, chi, phi, omega, radius, vz, psi_s)
+        x = BodyState(s.u, s.v, s.w, s.p, s.q, s.r, s.phi_jsb, s.theta, s.psi, h)
+        self.initialize(x, controls)
+        return x
+
     def initialize_from_file(self, ic_file, controls: Controls | dict | None = None) -> None:
         """Start a flight from a JSBSim initialization file (version 1 or 2)."""
         p = Path(ic_file)

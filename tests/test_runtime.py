@@ -134,3 +134,16 @@ def test_injected_equals_native(tmp_path, analytic_db):
     for _ in range(120):
         lag.step_lagged()
     assert abs(lag.get("aero/alpha-rad") - a["alpha"][120]) > 1e-6
+
+
+def test_initialize_spin_matches_frames(sim):
+    """A start given in spin-axis terms arrives in JSBSim with the helix's body velocity and
+    rates (chi = phi = 0, R = 0: p = Omega cos a, q = 0, r = Omega sin a, alpha = alpha')."""
+    a = math.radians(70.0)
+    sim.initialize_spin(a, 0.0, 0.0, 4.5, 0.0, 80.0, 6000.0)
+    assert sim.get("aero/alpha-rad") == pytest.approx(a, abs=1e-12)
+    assert sim.get("aero/beta-rad") == pytest.approx(0.0, abs=1e-12)
+    assert sim.get("velocities/p-rad_sec") == pytest.approx(4.5 * math.cos(a), abs=1e-12)
+    assert sim.get("velocities/r-rad_sec") == pytest.approx(4.5 * math.sin(a), abs=1e-12)
+    assert sim.get("velocities/v-down-fps") == pytest.approx(80.0, abs=1e-9)
+    assert sim.get("spin/omega-spin-rad_sec") == pytest.approx(4.5, abs=1e-12)
