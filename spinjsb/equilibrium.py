@@ -1,0 +1,283 @@
+"""The equilibrium spin technique: steady flat spin from rotary-balance data alone.
+
+METHOD.md section 4 (Bihrle and Barnhart's graphical technique, as used by Tischler and Barlow).
+With the spin axis vertical, the velocity along it (rotary balance: omega = Omega V_hat) and no
+sideslip (phi = 0 assumed), a steady right spin has p = Omega cos(alpha), q = 0,
+r = Omega sin(alpha).
+
+1. **Pitch balance.**  Euler's pitch equation in the steady spin, Iy q_dot = M + (Iz - Ix) r p = 0,
+   with Omega = 2 V lambda / b and M = qbar S cbar Cm gives, independent of V,
+
+       Cm_aero(alpha, lambda) = -8 (Iz - Ix) lambda^2 sin(alpha) cos(alpha) / (rho S cbar b^2).
+
+   For each lambda the solution alpha_pb(lambda) in 30..90 deg (the rotary-balance range) with a
+   stable slope (the sum Cm_aero + Cm_inertia falls through zero as alpha grows) is taken; if
+   there are several, the flattest (largest alpha).
+2. **Yaw balance.**  Cn(alpha_pb(lambda), lambda) = 0 with dCn/dlambda < 0 (a stable crossing:
+   more spin rate gives an anti-spin moment) picks lambda; the smallest such lambda is taken.
+3. **Forces.**  The weight balances the vertical component of the aerodynamic force and the
+   horizontal component is the centripetal force.  With the body x axis alpha below the vertical
+   (alpha' = alpha, helix angle neglected in the direction of V_hat):
+
+       W = qbar S C_V,        C_V = -(CX cos(alpha) + CZ sin(alpha))
+       m Omega^2 R = qbar S C_H,   C_H = CX sin(alpha) - CZ cos(alpha)
+
+   so V = sqrt(2 W / (rho S C_V)), Omega = 2 V lambda / b, R = qbar S C_H / (m Omega^2).  The
+   resultant is nearly along body -z (the study's "resultant along the body z axis"), so
+   C_V ~ C_N sin(alpha) with C_N = -CZ; using C_N alone (W = qbar S C_N) would give V about
+   2.5 % lower at alpha 72 deg.  The descent rate is Vz = V cos(gamma), gamma = atan(Omega R / V)
+   the helix angle.  The side force CY at the equilibrium is not balanced (phi = 0 is assumed);
+   it is reported.
+
+Air density: ISA troposphere (U.S. Standard Atmosphere, 1976): T = T0 - L h, rho = rho0 (T/T0)^(g0/(L R) - 1)
+with T0 = 288.15 K, L = 6.5 K/km, g0 = 9.80665 m/s^2, R = 287.05287 J/(kg K), rho0 = 1.225 kg/m^3.
+
+All lookups go through :meth:`spinjsb.aerodata.AeroModel.rotary`, so any data base in the
+package's format (the bundled estimate or a user's measured data) can be used.
+
+References
+----------
+Bihrle, W., and Barnhart, B., "Spin prediction techniques", J. Aircraft 20 (1983).
+Tischler, M. B., and Barlow, J. B., "Dynamic analysis of the flat spin mode of a general aviation
+aircraft", J. Aircraft (1982).
+U.S. Standard Atmosphere, 1976, NOAA/NASA/USAF.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import brentq
+
+from .aerodata import AeroModel
+from .aircraft import PRO_SPIN_RIGHT, load_aircraft
+from .errors import InputError, LookupRangeError
+
+__all__ = ["EquilibriumResult", "equilibrium_spin", "isa_density", "inertia_cm"]
+
+_D2R = math.pi / 180.0
+_FT = 0.3048                       # m per ft (exact)
+_SLUG_FT3 = 515.378818             # kg/m^3 per slug/ft^3 (14.5939029 kg / 0.3048^3 m^3)
+
+
+def isa_density(altitude_ft: float) -> float:
+    """ISA (U.S. Standard Atmosphere 1976) air density in the troposphere [slug/ft^3].
+
+    Parameters
+    ----------
+    altitude_ft : float   geopotential altitude, 0..36089 ft [ft]
+    """
+    h = float(altitude_ft) * _FT
+    if not -1000.0 <= h <= 11000.0:
+        raise InputError(f"altitude {altitude_ft:g} ft outside the ISA troposphere (-3281..36089 ft)")
+    T0, L, g0, R, rho0 = 288.15, 0.0065, 9.80665, 287.05287, 1.225
+    T = T0 - L * h
+    return rho0 * (T / T0) ** (g0 / (L * R) - 1.0) / _SLUG_FT3
+
+
+def inertia_cm(alpha_deg, lambda_, aircraft, rho):
+    """Inertia pitching-moment coefficient 8 (Iz - Ix) lambda^2 sin a cos a / (rho S cbar b^2) [-]
+    (nose-up for Iz > Ix); the aerodynamic Cm must equal minus this."""
+    a = np.asarray(alpha_deg, dtype=float) * _D2R
+    ac = aircraft
+    return 8.0 * (ac.Izz - ac.Ixx) * np.asarray(lambda_) ** 2 * np.sin(a) * np.cos(a) / (rho * ac.S * ac.cbar * ac.b ** 2)
+
+
+@dataclass(frozen=True)
+class EquilibriumResult:
+    """Result of the equilibrium spin technique.
+
+    Attributes
+    ----------
+    success : bool
+    message : str
+    alpha_deg : float        angle of attack [deg]
+    lambda_ : float          spin parameter Omega b / 2V [-]
+    phi_deg : float          0 (assumed)
+    v_fps, omega_rad_s, vz_fps, radius_ft : float   airspeed [ft/s], spin rate [rad/s],
+        descent rate [ft/s], spin radius [ft]
+    altitude_ft, rho_slug_ft3 : float
+    cn_coef, cm_coef, cy_coef, cv_coef : float   CN = -CZ, Cm, CY and C_V at the equilibrium [-]
+    controls_deg : dict      elevator, rudder, aileron [deg]
+    lambda_grid : ndarray    lambda values of the pitch-balance curve [-]
+    alpha_pb_deg : ndarray   pitch-balance alpha per lambda [deg] (NaN: none)
+    cn_pb : ndarray          Cn at the pitch-balance points [-]
+    pb_alpha_deg : ndarray   alpha grid of the pitch-balance curves [deg]
+    pb_lambda : ndarray      the lambdas of the curves drawn [-]
+    pb_cm_aero : ndarray     (n_lambda_curves, n_alpha) aerodynamic Cm [-]
+    pb_cm_inertia : ndarray  same shape, minus the inertia Cm (the Cm_aero needed) [-]
+    """
+
+    success: bool
+    message: str
+    alpha_deg: float
+    lambda_: float
+    phi_deg: float
+    v_fps: float
+    omega_rad_s: float
+    vz_fps: float
+    radius_ft: float
+    altitude_ft: float
+    rho_slug_ft3: float
+    cn_coef: float = float("nan")
+    cm_coef: float = float("nan")
+    cy_coef: float = float("nan")
+    cv_coef: float = float("nan")
+    controls_deg: dict = field(default_factory=dict)
+    lambda_grid: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    alpha_pb_deg: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    cn_pb: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    pb_alpha_deg: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    pb_lambda: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    pb_cm_aero: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    pb_cm_inertia: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+
+    def to_dict(self) -> dict:
+        """JSON-ready summary (no arrays)."""
+        def num(x):
+            return None if x is None or not math.isfinite(x) else float(x)
+        return {
+            "method": "equilibrium", "success": bool(self.success), "message": self.message,
+            "alpha_deg": num(self.alpha_deg), "lambda": num(self.lambda_), "phi_deg": num(self.phi_deg),
+            "omega_rad_s": num(self.omega_rad_s), "v_fps": num(self.v_fps), "vz_fps": num(self.vz_fps),
+            "radius_ft": num(self.radius_ft), "altitude_ft": num(self.altitude_ft),
+            "rho_slug_ft3": num(self.rho_slug_ft3), "CN": num(self.cn_coef), "CY": num(self.cy_coef),
+            "controls_deg": {k: float(v) for k, v in self.controls_deg.items()},
+        }
+
+
+def _rotary_range(model: AeroModel):
+    t = model.db.rotary["Cm"]
+    return (float(t.breakpoints[0][0]), float(t.breakpoints[0][-1]),
+            float(t.breakpoints[1][0]), float(t.breakpoints[1][-1]))
+
+
+def equilibrium_spin(model: AeroModel | None = None, aircraft=None, *, altitude_ft: float = 6000.0,
+                     controls_deg: dict | None = None, direction: str = "right",
+                     alpha_range_deg=(30.0, 90.0), n_lambda: int = 91) -> EquilibriumResult:
+    """Steady spin by the equilibrium spin technique (module docstring).
+
+    Parameters
+    ----------
+    model : AeroModel, optional
+        The data base to use; default the bundled estimate.  Only :meth:`AeroModel.rotary` is used.
+    aircraft : AircraftData, optional   mass properties and reference geometry
+    altitude_ft : float   ISA altitude [ft]
+    controls_deg : dict, optional
+        elevator, rudder, aileron deflections [deg]; default pro-spin for the spin direction
+        (``spinjsb.aircraft.PRO_SPIN_RIGHT``, mirrored for a left spin).
+    direction : {'right', 'left'}
+    alpha_range_deg : (float, float)   alpha search range [deg] (within the data)
+    n_lambda : int   points of the lambda scan
+
+    Returns
+    -------
+    EquilibriumResult
+        ``success`` False (with a message saying what came closest) when the data have no
+        equilibrium; that is not an exception.
+    """
+    if model is None:
+        from .aerodata import load_database
+        from .paths import bundled_aero_data
+        model = AeroModel(load_database(bundled_aero_data()), kind="rotary")
+    ac = aircraft if aircraft is not None else load_aircraft()
+    if direction not in ("right", "left"):
+        raise InputError(f"spin direction {direction!r}: choose right or left")
+    sgn = 1.0 if direction == "right" else -1.0
+    if controls_deg is None:
+        cmd = dict(PRO_SPIN_RIGHT)
+        if sgn < 0:
+            cmd = {"aileron": -cmd["aileron"], "elevator": cmd["elevator"], "rudder": -cmd["rudder"]}
+        controls_deg = {c: math.degrees(ac.deflection_rad(c, v)) for c, v in cmd.items()}
+    ctl = {f"{c}_deg": float(controls_deg.get(c, 0.0)) for c in ("elevator", "rudder", "aileron")}
+    rho = isa_density(altitude_ft)
+    a_lo_data, a_hi_data, l_lo, l_hi = _rotary_range(model)
+    a_lo = max(alpha_range_deg[0], a_lo_data)
+    a_hi = min(alpha_range_deg[1], a_hi_data)
+    l_max = l_hi if sgn > 0 else -l_lo
+
+    def coefs(a, lam):
+        return model.rotary(a, lam, 0.0, **ctl)
+
+    def pitch_f(a, lam):
+        return coefs(a, lam)[4] + float(inertia_cm(a, lam, ac, rho))
+
+    alphas = np.linspace(a_lo, a_hi, int(round((a_hi - a_lo) / 0.5)) + 1)
+
+    def alpha_pb(lam):
+        f = np.array([pitch_f(a, lam) for a in alphas])
+        idx = np.nonzero((f[:-1] > 0) & (f[1:] <= 0))[0]
+        if idx.size == 0:
+            return float("nan")
+        i = idx[-1]
+        if f[i + 1] == 0.0:
+            return float(alphas[i + 1])
+        return brentq(pitch_f, alphas[i], alphas[i + 1], args=(lam,), xtol=1e-10)
+
+    lams = sgn * np.linspace(0.0, l_max, n_lambda)
+    apb = np.array([alpha_pb(l) for l in lams])
+    cn = np.array([sgn * coefs(a, l)[5] if math.isfinite(a) else np.nan for a, l in zip(apb, lams)])
+
+    # pitch-balance curves for plots
+    pb_lams = sgn * np.array([x for x in (0.2, 0.4, 0.6, 0.8) if x <= l_max])
+    pb_cm = np.array([[coefs(a, l)[4] for a in alphas] for l in pb_lams]) if pb_lams.size else np.zeros((0, alphas.size))
+    pb_in = np.array([-inertia_cm(alphas, l, ac, rho) for l in pb_lams]) if pb_lams.size else np.zeros((0, alphas.size))
+    common = dict(altitude_ft=float(altitude_ft), rho_slug_ft3=rho, controls_deg={k[:-4]: v for k, v in ctl.items()},
+                  lambda_grid=lams, alpha_pb_deg=apb, cn_pb=sgn * cn, pb_alpha_deg=alphas, pb_lambda=pb_lams,
+                  pb_cm_aero=pb_cm, pb_cm_inertia=pb_in)
+
+    # stable crossing: Cn (spin sense) from + to - as |lambda| grows
+    ok = np.isfinite(cn)
+    cross = [i for i in range(len(lams) - 1) if ok[i] and ok[i + 1] and cn[i] > 0 and cn[i + 1] <= 0]
+    if not cross:
+        fin = np.nonzero(ok)[0]
+        if fin.size == 0:
+            msg = (f"no equilibrium spin: no pitch balance (Cm_aero = -Cm_inertia) for alpha in "
+                   f"{a_lo:g}..{a_hi:g} deg at any lambda up to {l_max:g}")
+        else:
+            j = fin[np.argmin(np.abs(cn[fin]))]
+            sense = "pro-spin" if cn[j] > 0 else "anti-spin"
+            if np.all(cn[fin] <= 0):
+                why = "the yawing moment is anti-spin at every lambda, nothing drives the spin"
+            elif np.all(cn[fin] > 0):
+                why = "the yawing moment is pro-spin at every lambda, nothing stops the spin rate"
+            else:
+                why = "the yawing moment never crosses zero with a stable (damping) slope"
+            msg = (f"no equilibrium spin: at the pitch-balance points for |lambda| in 0..{l_max:g} {why}; "
+                   f"closest: Cn = {sgn * cn[j]:+.4f} ({sense}) at lambda = {lams[j]:.3f}, "
+                   f"alpha = {apb[j]:.1f} deg")
+        nan = float("nan")
+        return EquilibriumResult(False, msg, nan, nan, 0.0, nan, nan, nan, nan, **common)
+
+    i = cross[0]
+
+    def cn_of(lam):
+        a = alpha_pb(lam)
+        if not math.isfinite(a):
+            raise LookupRangeError("pitch balance lost inside the bracket")
+        return sgn * coefs(a, lam)[5]
+
+    try:
+        lam_eq = brentq(cn_of, lams[i], lams[i + 1], xtol=1e-10)
+    except (ValueError, LookupRangeError):
+        lam_eq = float(lams[i] - cn[i] * (lams[i + 1] - lams[i]) / (cn[i + 1] - cn[i]))
+    a_eq = alpha_pb(lam_eq)
+    CX, CY, CZ, Cl, Cm, Cn = coefs(a_eq, lam_eq)
+    sa, ca = math.sin(a_eq * _D2R), math.cos(a_eq * _D2R)
+    cv = -(CX * ca + CZ * sa)
+    ch = CX * sa - CZ * ca
+    if not cv > 0:
+        nan = float("nan")
+        return EquilibriumResult(False, f"no equilibrium spin: the aerodynamic force has no upward "
+                                 f"component at alpha = {a_eq:.1f} deg, lambda = {lam_eq:.3f}",
+                                 a_eq, lam_eq, 0.0, nan, nan, nan, nan, **common)
+    V = math.sqrt(2.0 * ac.weight / (rho * ac.S * cv))
+    om = 2.0 * V * lam_eq / ac.b
+    qbar = 0.5 * rho * V * V
+    R = qbar * ac.S * ch / (ac.mass * om * om)
+    gamma = math.atan2(abs(om) * R, V)
+    msg = (f"equilibrium spin at alpha = {a_eq:.2f} deg, lambda = {lam_eq:.3f} (Cm and Cn balanced; "
+           f"CY = {CY:+.4f} not balanced, phi = 0 assumed)")
+    return EquilibriumResult(True, msg, a_eq, lam_eq, 0.0, V, om, V * math.cos(gamma), R,
+                             cn_coef=-CZ, cm_coef=Cm, cy_coef=CY, cv_coef=cv, **common)

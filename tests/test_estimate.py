@@ -1,0 +1,222 @@
+"""Physics checks of the strip-theory estimator (spinjsb.estimate).
+
+Tolerances are argued in each test from the physics or the discretization, never taken from
+today's output; the only regression pin is the bundled-file comparison, labelled as such.
+"""
+import dataclasses as dc
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from spinjsb import estimate as E
+from spinjsb.aerodata import COEFFS, AeroModel
+from spinjsb.aircraft import load_aircraft
+from spinjsb.geometry import Geometry, Wing, load_geometry
+from spinjsb.paths import bundled_aero_data
+
+ROUND_OFF = 1e-12   # sums of ~200 strip loads of order 1: observed ~1e-16, margin for platform
+
+
+@pytest.fixture(scope="module")
+def geom():
+    return load_geometry()
+
+
+@pytest.fixture(scope="module")
+def ac():
+    return load_aircraft()
+
+
+@pytest.fixture(scope="module")
+def db(geom, ac):
+    return E.estimate_database(geom, ac)
+
+
+def _rect_wing(span=24.0, chord=4.0, le_x=1.0):
+    g = Geometry(name="rect", wing=Wing(span_ft=span, root_chord_ft=chord, tip_chord_ft=chord, le_x_ft=le_x, z_ft=0.0))
+    ref = SimpleNamespace(S=span * chord, b=span, cbar=chord)
+    return g, ref
+
+
+# ------------------------------------------------------------------ alpha = 90 deg, no rotation
+def test_rectangular_wing_normal_force_at_90_is_the_flat_plate_value():
+    """A wing alone at alpha 90 deg is a flat plate normal to the flow: CN = CN90(AR).  White,
+    Fluid Mechanics, Table 7.3 (after Hoerner): 1.20 at AR 5, 1.30 at AR 10, so 1.20..1.22 at
+    AR 6; all strips see the same flow, so the match is to round-off."""
+    g, ref = _rect_wing()
+    c = E.rotary_coefficients(g, ref, 90.0, 0.0, 0.0)
+    assert -c[2] == pytest.approx(E.flat_plate_cn90(6.0), rel=1e-12)
+    assert 1.20 <= -c[2] <= 1.22
+    assert abs(c[0]) < 1e-12 and abs(c[3]) < 1e-12 and abs(c[5]) < 1e-12
+
+
+def test_airplane_normal_force_at_90_is_flat_plate_plus_components(geom, ac):
+    """The airplane at alpha 90 deg, no rotation: the wing's flat-plate CN (about 1.2 at AR 6.1)
+    plus the horizontal tail (its plate value x area ratio x the calibrated tail factor) plus
+    the fuselage crossflow drag on its plan area outside the wing chord.  Each part is a flat
+    plate in uniform flow, so the sum is exact up to the fuselage discretization (40 stations
+    against the piecewise-linear outline: well under 1 %).  The result must also lie in the
+    range of flat-plate-like values, above the wing alone and below 2."""
+    k = E.DEFAULT_CONSTANTS
+    c = E.rotary_coefficients(geom, ac, 90.0, 0.0, 0.0)
+    cn = -c[2]
+    ht = geom.horizontal_tail
+    f = geom.fuselage
+    xs, ws = np.array(f.x_ft[::-1]), np.array(f.width_ft[::-1])
+    xf = np.linspace(xs[0], xs[-1], 20001)
+    wf = np.interp(xf, xs, ws)
+    outside = (xf > geom.wing.le_x_ft) | (xf < geom.wing.le_x_ft - geom.wing.root_chord_ft)
+    plan = np.trapezoid(np.where(outside, wf, 0.0), xf)
+    expected = (E.flat_plate_cn90(geom.wing.aspect_ratio) * geom.wing.area_ft2
+                + E.flat_plate_cn90(ht.aspect_ratio) * k.htail_factor * ht.area_ft2
+                + k.fuselage_cd_crossflow * plan) / ac.S
+    assert cn == pytest.approx(expected, rel=1e-2)
+    assert 1.2 < cn < 2.0
+    assert abs(c[1]) < ROUND_OFF and abs(c[3]) < ROUND_OFF and abs(c[5]) < ROUND_OFF
+
+
+# ------------------------------------------------------------------ mirror symmetry
+def test_mirror_symmetry_neutral_controls(db):
+    """A left spin is the mirror image of a right spin: lambda -> -lambda, beta -> -beta flips
+    CY, Cl, Cn and keeps CX, CZ, Cm.  The geometry is exactly symmetric (left strips are
+    mirrored copies), so the tables agree to round-off."""
+    lam = np.array(E.LAMBDA)
+    beta = np.array(E.BETA_DEG)
+    assert np.allclose(lam, -lam[::-1]) and np.allclose(beta, -beta[::-1])
+    for c in COEFFS:
+        v = db.rotary[c].values
+        mirrored = v[:, ::-1, ::-1]
+        sign = -1.0 if c in ("CY", "Cl", "Cn") else 1.0
+        assert np.max(np.abs(v - sign * mirrored)) < ROUND_OFF, c
+
+
+@pytest.mark.parametrize("control,defl", [("rudder", 25.0), ("rudder", 10.0), ("aileron", 20.0)])
+def test_mirror_symmetry_rudder_and_aileron(db, control, defl):
+    """Rudder and aileron change sign with the mirror image; their increments do too."""
+    for c in COEFFS:
+        plus = db.increments[control][defl][c].values
+        minus = db.increments[control][-defl][c].values
+        sign = -1.0 if c in ("CY", "Cl", "Cn") else 1.0
+        assert np.max(np.abs(plus - sign * minus[:, ::-1])) < ROUND_OFF, (control, c)
+
+
+def test_elevator_increment_is_symmetric(db):
+    for c in COEFFS:
+        v = db.increments["elevator"][-25.0][c].values
+        sign = -1.0 if c in ("CY", "Cl", "Cn") else 1.0
+        assert np.max(np.abs(v - sign * v[:, ::-1])) < ROUND_OFF, c
+
+
+# ------------------------------------------------------------------ yawing moment vs lambda
+@pytest.mark.parametrize("alpha", [60.0, 65.0, 70.0, 75.0, 80.0])
+def test_cn_pro_spin_at_small_lambda_damping_at_large(db, alpha):
+    """Flat-spin range: autorotative (Cn > 0 in a right spin) at small lambda, where the
+    fuselage's rounded cross-section gives its pro-spin side force at small crossflow angles, and
+    damping (Cn < 0) at large lambda, where crossflow drag of fuselage and fin dominates.  Only
+    the signs are physics; checked with neutral and with pro-spin controls."""
+    m = AeroModel(db, kind="rotary")
+    for ctl in ({}, {"elevator_deg": -25.0, "rudder_deg": 25.0}):
+        for lam in (0.1, 0.2, 0.3):
+            assert m.rotary(alpha, lam, 0.0, **ctl)[5] > 0.0, (alpha, lam, ctl)
+        assert m.rotary(alpha, 0.9, 0.0, **ctl)[5] < 0.0
+
+
+def test_without_prospin_term_cn_only_damps(geom, ac):
+    """AIRCRAFT-DATA feasibility note: crossflow drag and stalled-plate normal force alone only
+    damp the yaw.  With C_pro = 0, Cn < 0 for every lambda > 0 in the flat-spin range."""
+    k = dc.replace(E.DEFAULT_CONSTANTS, fuselage_prospin_cy=0.0)
+    a, lam = np.meshgrid([60.0, 70.0, 80.0, 90.0], np.linspace(0.05, 0.9, 18), indexing="ij")
+    c = E.rotary_coefficients(geom, ac, a, lam, 0.0, constants=k)
+    assert np.all(c[..., 5] < 0.0)
+
+
+# ------------------------------------------------------------------ crossflow damping, closed form
+@pytest.mark.parametrize("alpha", [20.0, 45.0, 72.0, 90.0])
+def test_crossflow_roll_damping_of_rectangular_wing(alpha):
+    """Rectangular wing, span b, chord c, section normal force rho/2 CN u_n^2 c dy, with
+    u_n = V sin(alpha) + p y under a body roll rate p:
+        L = -int y rho/2 CN c (V sin a + p y)^2 dy  ->  dL/dp = -rho CN c V sin(a) b^3 / 12,
+        Clp = dL/dp (2V/b) / (rho/2 V^2 S b) = -CN sin(alpha) / 3.
+    The estimator integrates with the midpoint rule over n strips per semi-span, whose relative
+    error for int y^2 dy is 1/(4 n^2) = 2.8e-4 at n = 30; 1e-3 covers it."""
+    g, ref = _rect_wing()
+    clp = E.oscillatory_derivatives(g, ref, alpha)["Clp"][0]
+    exact = -E.flat_plate_cn90(6.0) * math.sin(math.radians(alpha)) / 3.0
+    assert clp == pytest.approx(exact, rel=1e-3)
+    n = E.DEFAULT_CONSTANTS.n_span
+    assert abs(clp / exact - 1.0) <= 1.0 / (4 * n * n) * 1.01
+
+
+def test_crossflow_pitch_damping_of_rectangular_wing():
+    """Same wing, pitch rate q: u_n = V sin(a) - q x, M = -int x dZ, so
+        Cmq = -(4 CN sin a / (S cbar^2)) b int x^2 dx  over the chord (x_le - c .. x_le).
+    Midpoint rule over 10 chordwise elements: error c^3/(12 n^2) b on int x^2 dA."""
+    g, ref = _rect_wing(le_x=1.0)
+    a = 60.0
+    cmq = E.oscillatory_derivatives(g, ref, a)["Cmq"][0]
+    x1, x0, b, c = 1.0, -3.0, 24.0, 4.0
+    i2 = b * (x1 ** 3 - x0 ** 3) / 3.0
+    exact = -4.0 * E.flat_plate_cn90(6.0) * math.sin(math.radians(a)) * i2 / (ref.S * c * c)
+    err = b * c ** 3 / (12 * E.DEFAULT_CONSTANTS.n_chord ** 2) / i2
+    assert cmq == pytest.approx(exact, rel=err * 1.01)
+
+
+# ------------------------------------------------------------------ low alpha vs NASA TM-86309
+def test_low_alpha_against_tm86309(db, geom, ac):
+    """NASA TM-86309 (attached-flow data, via AIRCRAFT-DATA.md): Cm_q about -7 at alpha 0 and
+    about -15 at 20..40 deg; Cl_p about -0.52 at 0, turning slightly positive near 20 deg.
+
+    What physics supports here:
+    * The oscillatory derivatives are the fully separated crossflow estimate (force ~ u_n^2):
+      they vanish at alpha = 0 by construction, where the flow is attached and the real damping
+      comes from the lift slope.  So at 0 deg they are NOT expected to match (|.| < 1 % of TM).
+    * At 30..40 deg the crossflow Cm_q is a damping of the same sign and order of magnitude as
+      the attached-flow value (within a factor 3: the crossflow normal force grows with sin(a),
+      the attached tail lift slope is lost after stall).  Cl_p from crossflow is always damping,
+      so it cannot show the sign change near stall.
+    * The rotary data carry the attached-flow roll damping at low alpha: dCl/dlambda at 0 deg is
+      negative and within a factor 2 of -0.52 (strip theory with the lifting-line slope
+      overestimates roll damping: it ignores the extra induced loss of the antisymmetric
+      loading), and it turns positive (autorotation) just past stall, near 20 deg, as the
+      TM's Cl_p does.
+    """
+    osc = E.oscillatory_derivatives(geom, ac, [0.0, 20.0, 30.0, 40.0])
+    assert abs(osc["Clp"][0]) < 0.0052 and abs(osc["Cmq"][0]) < 0.07
+    assert np.all(osc["Cmq"][1:] < 0) and np.all(osc["Clp"][1:] < 0)
+    for cmq in osc["Cmq"][2:]:
+        assert 15.0 / 3.0 <= -cmq <= 15.0 * 3.0
+    m = AeroModel(db, kind="rotary")
+    dcl0 = (m.rotary(0.0, 0.05, 0.0)[3] - m.rotary(0.0, -0.05, 0.0)[3]) / 0.1
+    assert -0.52 * 2.0 <= dcl0 <= -0.52 / 2.0
+    dcl20 = (m.rotary(20.0, 0.05, 0.0)[3] - m.rotary(20.0, -0.05, 0.0)[3]) / 0.1
+    assert dcl20 > 0.0
+
+
+def test_oscillatory_defaults_match_the_study(db, geom, ac):
+    """Only Clp and Cmq by default (the study); Cnr with the switch, and it damps."""
+    assert set(db.oscillatory) == {"Clp", "Cmq"}
+    d = E.estimate_database(geom, ac, include_nr_osc=True, beta_deg=(-5.0, 0.0, 5.0),
+                            control_settings={})
+    assert set(d.oscillatory) == {"Clp", "Cmq", "Cnr"}
+    cnr = d.oscillatory["Cnr"].values
+    assert np.all(cnr[np.array(E.ALPHA_DEG) > 0] < 0)
+
+
+def test_constants_documented_and_in_range():
+    k = E.DEFAULT_CONSTANTS
+    for name, (lo, hi, why) in E.CONSTANT_RANGES.items():
+        assert lo <= getattr(k, name) <= hi, name
+        assert len(why) > 20
+
+
+# ------------------------------------------------------------------ bundled files (regression pin)
+def test_bundled_files_are_what_the_estimator_writes(tmp_path):
+    """Regression pin, not physics: the committed aero_database.xml and PROVENANCE.md are
+    exactly what write_bundled() writes now (run `spinjsb estimate-aero` after a change)."""
+    p_db, p_md = E.write_bundled(tmp_path)
+    bundled = bundled_aero_data()
+    assert p_db.read_text() == bundled.read_text()
+    assert p_md.read_text() == (bundled.parent / "PROVENANCE.md").read_text()
+    assert bundled.stat().st_size < 3_000_000
