@@ -97,32 +97,56 @@ def _clean(obj):
 
 
 # ---------------------------------------------------------------------------- commands
-def cmd_trim(args):
-    from .equilibrium import equilibrium_spin
+def _solve(args):
+    """Equilibrium technique and 6-DOF trim for the chosen data base, model and controls."""
+    from .trim import solve_spin
     model = _model(args)
-    controls = _controls(args)
-    eq = equilibrium_spin(model, controls=controls, altitude_ft=args.altitude_ft)
+    eq, tr, sim = solve_spin(model, _controls(args), altitude_ft=args.altitude_ft)
+    return model, eq, tr, sim
+
+
+def _require_trim(eq, tr, what):
+    if tr is None:
+        raise ConvergenceError(f"no steady spin for {what}: the equilibrium spin technique found none: {eq.message}")
+    if not tr.success:
+        raise ConvergenceError(f"no steady spin for {what}: {tr.message}")
+
+
+def cmd_trim(args):
+    if args.reference:
+        ref = _load_reference(args.reference)      # fail on a bad file before any work
+    else:
+        ref = None
     if args.method == "equilibrium":
+        from .aircraft import load_aircraft
+        from .equilibrium import equilibrium_spin
+        model = _model(args)
+        ac = load_aircraft()
+        ctl = _controls(args)
+        cdeg = {k: math.degrees(ac.deflection_rad(k, v)) for k, v in ctl.as_dict().items()}
+        eq = equilibrium_spin(model, ac, altitude_ft=args.altitude_ft, controls_deg=cdeg)
         d = eq.to_dict()
         if args.json:
             _print_json(_clean(d))
         else:
-            print(eq.table() if hasattr(eq, "table") else json.dumps(_clean(d), indent=2))
+            from .trim import format_trim_table
+            print(format_trim_table(d, None, reference=ref["table1"] if ref else None))
         if not eq.success:
-            return _err(eq.message, 1)
+            return _err(f"no equilibrium spin: {eq.message}", 1)
         return 0
-    from .runtime import SpinSim
-    from .trim import format_trim_table, trim_spin
-    if not eq.success:
-        return _err(f"equilibrium spin technique (the 6-DOF trim's start) failed: {eq.message}", 1)
-    sim = SpinSim(model)
-    tr = trim_spin(sim, controls, start=eq, altitude_ft=args.altitude_ft)
+    from .trim import format_trim_table
+    model, eq, tr, sim = _solve(args)
+    if tr is None:
+        if args.json:
+            _print_json(_clean({"method": "6dof", "aero": model.kind, "success": False,
+                                "message": f"equilibrium technique found no start: {eq.message}"}))
+        return _err(f"the 6-DOF trim needs the equilibrium technique's result as its start, and it failed: {eq.message}", 1)
     d = tr.to_dict()
     if args.json:
         _print_json(_clean(d))
     else:
-        ref = _load_reference(args.reference) if getattr(args, "reference", None) else None
-        print(format_trim_table(eq.to_dict(), d, reference=ref))
+        ref = ref or _load_reference(default_reference_file())
+        print(format_trim_table(eq.to_dict(), d, reference=ref["table1"]))
     if args.ic_out and tr.success:
         tr.write_ic(args.ic_out)
     if not tr.success:
@@ -135,25 +159,32 @@ def _load_reference(path):
     if not p.is_file():
         raise InputError(f"{p}: reference file does not exist")
     try:
-        return json.loads(p.read_text())
+        data = json.loads(p.read_text())
     except json.JSONDecodeError as exc:
         raise InputError(f"{p}: malformed JSON at line {exc.lineno}: {exc.msg}") from None
+    if not isinstance(data, dict):
+        raise InputError(f"{p}: a reference file holds one JSON object")
+    t1 = data.get("table1")
+    if not isinstance(t1, dict) or not t1:
+        raise InputError(f"{p}: missing object 'table1' (rows of published steady spins)")
+    for row, vals in t1.items():
+        if not isinstance(vals, dict):
+            raise InputError(f"{p}: table1 row {row!r} is not an object")
+        for k, v in vals.items():
+            if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v):
+                raise InputError(f"{p}: table1 row {row!r}, field {k!r}: {v!r} is not a number")
+    return data
+
+
+def default_reference_file() -> Path:
+    """The study's published Table 1, shipped with the package."""
+    return Path(__file__).resolve().parent / "published_study.json"
 
 
 def cmd_modes(args):
-    from .equilibrium import equilibrium_spin
     from .modes import analyze_modes, format_modes_tables
-    from .runtime import SpinSim
-    from .trim import trim_spin
-    model = _model(args)
-    controls = _controls(args)
-    eq = equilibrium_spin(model, controls=controls, altitude_ft=args.altitude_ft)
-    if not eq.success:
-        return _err(f"no steady spin to analyse: equilibrium technique failed: {eq.message}", 1)
-    sim = SpinSim(model)
-    tr = trim_spin(sim, controls, start=eq, altitude_ft=args.altitude_ft)
-    if not tr.success:
-        return _err(f"no steady spin to analyse: {tr.message}", 1)
+    model, eq, tr, sim = _solve(args)
+    _require_trim(eq, tr, "the modal analysis")
     res = analyze_modes(sim, tr)
     if args.json:
         _print_json(_clean(res.to_dict()))
@@ -163,19 +194,9 @@ def cmd_modes(args):
 
 
 def cmd_sensitivity(args):
-    from .equilibrium import equilibrium_spin
-    from .runtime import SpinSim
     from .sensitivity import format_sensitivity, mode_sensitivities
-    from .trim import trim_spin
-    model = _model(args)
-    controls = _controls(args)
-    eq = equilibrium_spin(model, controls=controls, altitude_ft=args.altitude_ft)
-    if not eq.success:
-        return _err(f"no steady spin: {eq.message}", 1)
-    sim = SpinSim(model)
-    tr = trim_spin(sim, controls, start=eq, altitude_ft=args.altitude_ft)
-    if not tr.success:
-        return _err(f"no steady spin: {tr.message}", 1)
+    model, eq, tr, sim = _solve(args)
+    _require_trim(eq, tr, "the sensitivity analysis")
     res = mode_sensitivities(sim, tr)
     if args.json:
         _print_json(_clean(res.to_dict()))
@@ -276,8 +297,8 @@ def _common(p, aero=True):
                        help="aerodynamic model (default rotary-oscillatory)")
     p.add_argument("--controls", nargs="*", metavar="NAME=VALUE",
                    help="normalized commands, default the pro-spin setting aileron=0 elevator=-1 rudder=1")
-    p.add_argument("--altitude-ft", type=float, default=None,
-                   help="ISA altitude of the spin [ft] (default: the data base's calibration altitude)")
+    p.add_argument("--altitude-ft", type=float, default=6000.0,
+                   help="ISA altitude of the spin [ft] (default 6000, the bundled estimate's calibration altitude)")
 
 
 def build_parser():

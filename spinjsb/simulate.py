@@ -160,24 +160,15 @@ def simulate(trim_or_state, aero_model_kind="rotary-oscillatory", duration: floa
 
 
 def trim_for(model, controls=None, altitude_ft: float = 6000.0):
-    """The 6-DOF steady-spin trim of ``model`` (equilibrium spin technique as the start, then
-    :func:`spinjsb.trim.trim_spin`); raises ConvergenceError if either fails."""
-    from .equilibrium import equilibrium_spin
+    """The 6-DOF steady-spin trim of ``model`` (:func:`spinjsb.trim.solve_spin`); raises
+    ConvergenceError if the equilibrium technique or the trim fails."""
     from .errors import ConvergenceError
-    from .state import Controls
-    from .trim import trim_spin
+    from .trim import solve_spin
 
-    ctl = controls if controls is not None else Controls.pro_spin_right()
-    if isinstance(ctl, dict):
-        ctl = Controls(**ctl)
-    from .aircraft import load_aircraft
-    ac = load_aircraft()
-    cdeg = {k: math.degrees(ac.deflection_rad(k, v)) for k, v in ctl.as_dict().items()}
-    eq = equilibrium_spin(model, ac, altitude_ft=altitude_ft, controls_deg=cdeg)
-    if not eq.success:
+    eq, tr, sim = solve_spin(model, controls, altitude_ft)
+    sim.close()
+    if tr is None:
         raise ConvergenceError(f"equilibrium spin technique (the trim's start) failed: {eq.message}", eq)
-    with SpinSim(model) as sim:
-        tr = trim_spin(sim, ctl, start=eq, altitude_ft=altitude_ft)
     if not tr.success:
         raise ConvergenceError(tr.message, tr)
     return tr

@@ -188,6 +188,7 @@ JSBSIM_PROPERTIES: Mapping[str, tuple[str, str]] = types.MappingProxyType({
     "fcs/elevator-pos-deg": ("elevator", "deg"),
     "fcs/rudder-pos-rad": ("rudder", "rad"),
     "fcs/rudder-pos-deg": ("rudder", "deg"),
+    "spin/lambda-ss": ("lambda", "-"),
     "spin/lambda": ("lambda", "-"),
     "position/h-sl-ft": ("h", "ft"),
     "position/h-sl-meters": ("h", "m"),
@@ -453,6 +454,8 @@ def _resolve_header(cell: str, path, col_label: str):
             raise _err(path, f"unit '{unit}' is {_a(kind)} unit, channel '{name}' needs {_a(expected)} unit",
                        col_label, 0)
         return (name, kind, factor, 0)
+    if text.startswith("/fdm/jsbsim/"):       # JSBSim writes fully qualified names
+        text = text[len("/fdm/jsbsim/"):]
     if text in JSBSIM_PROPERTIES:
         name, unit = JSBSIM_PROPERTIES[text]
         kind, factor = UNITS[unit]
