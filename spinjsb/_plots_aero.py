@@ -10,7 +10,6 @@ PNG files are written atomically (temporary file in the same folder, then rename
 """
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import matplotlib
@@ -20,6 +19,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from .aerodata import COEFFS, AeroModel  # noqa: E402
+from ._io import save_figure
 
 __all__ = ["plot_rotary_coefficients", "plot_equilibrium"]
 
@@ -27,15 +27,7 @@ __all__ = ["plot_rotary_coefficients", "plot_equilibrium"]
 def _save(fig, path) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.stem}.tmp{os.getpid()}.png")
-    try:
-        fig.savefig(tmp, dpi=120, format="png")
-        tmp.replace(path)
-    finally:
-        plt.close(fig)
-        if tmp.exists():
-            tmp.unlink()
-    return path
+    return save_figure(fig, path, dpi=120)
 
 
 def plot_rotary_coefficients(model: AeroModel, path, *, alphas_deg=(40.0, 50.0, 60.0, 70.0, 80.0, 90.0),

@@ -6,9 +6,8 @@ histories of several runs (the two aerodynamic models) overlaid.  PNG written at
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from pathlib import Path
+from ._io import save_figure
 
 __all__ = ["plot_time_histories", "PANELS"]
 
@@ -63,12 +62,5 @@ def plot_time_histories(histories: dict, path, title: str | None = None) -> Path
     fig.suptitle(title or ("6-DOF time history from the trim" + (f", alpha perturbation {pert:g} deg"
                                                                  if pert is not None else "")))
     fig.tight_layout()
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".png", dir=str(path.parent))
-    os.close(fd)
-    try:
-        fig.savefig(tmp, dpi=110, format="png")
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    save_figure(fig, path, dpi=110)
     return path

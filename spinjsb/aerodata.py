@@ -54,6 +54,7 @@ from pathlib import Path
 import numpy as np
 from lxml import etree
 
+from ._io import write_bytes_atomic
 from .errors import InputError, LookupRangeError
 
 __all__ = [
@@ -252,13 +253,7 @@ def write_database(db: AeroDatabase, path) -> Path:
                 de.append(_table_element(db.oscillatory[d]))
     etree.indent(root, space="  ")
     data = etree.tostring(root, xml_declaration=True, encoding="utf-8", pretty_print=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    try:
-        tmp.write_bytes(data)
-        tmp.replace(path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
+    write_bytes_atomic(path, data)
     return path
 
 

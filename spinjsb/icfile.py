@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ._io import write_text_atomic
 from .state import BodyState
 
 __all__ = ["write_ic_file"]
@@ -43,11 +44,5 @@ def write_ic_file(path, state: BodyState, name: str = "spin", comment: str = "",
   </attitude_rate>
 </initialize>
 """
-    tmp = path.with_name(f".{path.name}.tmp")
-    try:
-        tmp.write_text(text)
-        tmp.replace(path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
+    write_text_atomic(path, text)
     return path

@@ -59,18 +59,18 @@ are skipped but still counted).
 """
 from __future__ import annotations
 
-import contextlib
 import csv
 import math
 import os
 import re
-import tempfile
 import types
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterable, Iterator, Mapping
+from typing import Iterable, Mapping
 
 import numpy as np
+
+from ._io import atomic_path
 
 __all__ = [
     "TimeHistoryError",
@@ -632,24 +632,7 @@ def read_csv(path, required: Iterable[str] | None = None) -> TimeHistory:
 # ---------------------------------------------------------------------------------------
 # CSV writing
 # ---------------------------------------------------------------------------------------
-@contextlib.contextmanager
-def _atomic_path(path, suffix: str = ".tmp") -> Iterator[Path]:
-    """Yield a temporary path beside ``path``; on success move it onto ``path`` (os.replace).
-
-    On any exception the temporary file is removed and ``path`` is left as it was, so a reader
-    never sees a partial file.
-    """
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix, dir=path.parent or ".")
-    os.close(fd)
-    tmp = Path(tmp)
-    try:
-        yield tmp
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            tmp.unlink()
-        raise
+_atomic_path = atomic_path  # kept for compare.py
 
 
 def _format_row(values) -> str:
