@@ -45,7 +45,8 @@ class AircraftData:
     b : float              wing span [ft]
     cbar : float           mean aerodynamic chord [ft]
     weight : float         weight [lbf]
-    Ixx, Iyy, Izz, Ixz : float   body-axis inertias about the c.g. [slug ft^2]
+    Ixx, Iyy, Izz, Ixz : float   body-axis inertias about the c.g. [slug ft^2]; Ixz in the
+                           textbook sign (integral of x z dm), whatever the file's convention
     xcg_in : float         c.g. station in the structural frame [in, aft positive]
     limits_rad : dict      control -> (min, max) deflection [rad] for commands -1 and +1
     """
@@ -101,6 +102,20 @@ _CONTROL_OUTPUTS = {
 }
 
 
+def _ixz(root, p, inertia) -> float:
+    """The product of inertia in the textbook sign, Ixz = integral of x z dm (inertia matrix
+    [[Ixx, 0, -Ixz], [0, Iyy, 0], [-Ixz, 0, Izz]]).  JSBSim's file convention is the opposite by
+    default: with ``negated_crossproduct_inertia`` absent or "true" (JSBSim's default), the
+    matrix element J13 is the file's ``<ixz>`` itself (FGMassBalance::ReadInertiaMatrix), so the
+    textbook Ixz is minus the file value."""
+    if root.find("mass_balance/ixz") is None:
+        return 0.0
+    v = _num(root, "mass_balance/ixz", p, inertia)
+    mb = root.find("mass_balance")
+    negated = mb.get("negated_crossproduct_inertia", "true") != "false"
+    return -v if negated else v
+
+
 def load_aircraft(name_or_path: str | Path = DEFAULT_AIRCRAFT) -> AircraftData:
     """Read an aircraft's reference data from its JSBSim XML file.
 
@@ -144,7 +159,7 @@ def load_aircraft(name_or_path: str | Path = DEFAULT_AIRCRAFT) -> AircraftData:
         Ixx=_num(root, "mass_balance/ixx", p, inertia),
         Iyy=_num(root, "mass_balance/iyy", p, inertia),
         Izz=_num(root, "mass_balance/izz", p, inertia),
-        Ixz=_num(root, "mass_balance/ixz", p, inertia) if root.find("mass_balance/ixz") is not None else 0.0,
+        Ixz=_ixz(root, p, inertia),
         xcg_in=_num(root, "mass_balance/location/x", p),
         limits_rad=limits,
     )

@@ -1,0 +1,258 @@
+"""Reduced-order models of the flat spin and their stability criteria (METHOD.md section 7).
+
+2-DOF pitch-roll model (modes A and B)
+    The 3-DOF model with the yaw rate and the wing-tilt angle frozen (delta r = delta chi = 0):
+    the rows and columns p, q, alpha', phi of the 3-DOF matrix.  Its characteristic quartic
+    ``s^4 + a3 s^3 + a2 s^2 + a1 s + a0`` is computed two ways: from the 4x4 matrix, and from
+    the study's literal approximations in dimensional derivatives (:func:`quartic_literal`).
+    The literal forms are the exact expansion of an *idealized* 2-DOF matrix -- trim at
+    chi = phi = 0 (kinematic rows alpha'' = q - r phi, phi' = p + r alpha'), no aerodynamic
+    L_q, M_p,osc, M_q,RB, L_alpha,osc... beyond those the formulas name -- so the gap between the
+    two sets is the size of what the study dropped (:func:`quartic_idealized` builds that
+    matrix, and the tests show the literal forms equal its quartic).
+Routh conditions
+    a0, a1, a2, a3 > 0 and ``a3 a2 a1 - a1^2 - a3^2 a0 > 0``.
+Double-pole approximation
+    ``[s - (sigma + j omega)]^2 [s - (sigma - j omega)]^2``: sigma = -a3/4, omega = a0^(1/4)
+    (the average of A and B: a3 is the sum of the four roots' real parts, a0 their product).
+1-DOF yaw model (mode C)
+    States r and chi with phi tied to chi by k = phi/chi taken from the project's own 3-DOF
+    mode C eigenvector: ``r' = N_r r + (N_chi + k N_phi) chi``, ``chi' = r``, roots
+    ``N_r/2 +- sqrt(N_r^2 + 4 (N_chi + k N_phi))/2``; oscillatory when the radicand is
+    negative.  Stable if N_r = (N_r)_RB + N_r,osc (+ the gyroscopic N_rI, zero for Ixz = 0) < 0
+    and the stiffness N_chi + k N_phi < 0 (otherwise a static yaw divergence).
+
+References
+----------
+Tischler and Barlow, Journal of Aircraft (METHOD.md section 7).
+"""
+from __future__ import annotations
+
+import cmath
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .errors import InputError
+from .linearize import LinearModel
+
+__all__ = ["Quartic", "Routh", "YawModel", "pitch_roll_2dof", "quartic_from_matrix", "quartic_literal",
+           "quartic_idealized", "dropped_terms", "routh", "double_pole", "yaw_1dof", "yaw_roots_closed_form",
+           "PITCH_ROLL_STATES"]
+
+PITCH_ROLL_STATES = ("p", "q", "alpha_p", "phi")
+
+
+@dataclass(frozen=True)
+class Quartic:
+    """Coefficients of ``s^4 + a3 s^3 + a2 s^2 + a1 s + a0``.
+
+    ``terms`` (literal forms only): coefficient -> tuple of (term name, value) whose sum is it.
+    """
+
+    a3: float
+    a2: float
+    a1: float
+    a0: float
+    source: str
+    terms: dict = field(default_factory=dict)
+
+    def coefficients(self) -> np.ndarray:
+        """(1, a3, a2, a1, a0) for numpy.roots."""
+        return np.array([1.0, self.a3, self.a2, self.a1, self.a0])
+
+    def roots(self) -> np.ndarray:
+        return np.roots(self.coefficients())
+
+
+@dataclass(frozen=True)
+class Routh:
+    """Routh conditions of a quartic."""
+
+    a0: float
+    a1: float
+    a2: float
+    a3: float
+    discriminant: float
+    stable: bool
+    failed: tuple = ()
+
+    def to_dict(self) -> dict:
+        return {"a0": self.a0, "a1": self.a1, "a2": self.a2, "a3": self.a3,
+                "discriminant": self.discriminant, "stable": bool(self.stable)}
+
+
+@dataclass(frozen=True)
+class YawModel:
+    """The 1-DOF yaw model.
+
+    Attributes
+    ----------
+    model : LinearModel   states r [rad/s], chi [rad]
+    k : float             phi/chi, real part of mode C's ratio [-]
+    k_phase_deg : float   phase of phi relative to chi in mode C [deg]
+    N_r, Nr_RB, Nr_osc : float   yaw damping used, and its RB and oscillatory parts [1/s]
+    N_chi, N_phi : float  [1/s^2]
+    roots : tuple of complex   closed-form roots
+    stable : bool         the criterion N_r < 0, with the yaw stiffness N_chi + k N_phi < 0
+                          (a positive stiffness is a static divergence whatever N_r)
+    """
+
+    model: LinearModel
+    k: float
+    k_phase_deg: float
+    N_r: float
+    Nr_RB: float
+    Nr_osc: float
+    N_chi: float
+    N_phi: float
+    roots: tuple
+    stable: bool
+
+
+def pitch_roll_2dof(m3: LinearModel) -> LinearModel:
+    """The 2-DOF pitch-roll model: rows and columns p, q, alpha_p, phi of a 3-DOF model."""
+    idx = [m3.index(n) for n in PITCH_ROLL_STATES]
+    return LinearModel(m3.A[np.ix_(idx, idx)], PITCH_ROLL_STATES, tuple(m3.x_units[i] for i in idx),
+                       m3.x0[idx], m3.f0[idx], m3.scheme, m3.step, "2dof",
+                       dict(m3.meta, frozen="r, chi at trim"))
+
+
+def quartic_from_matrix(A) -> Quartic:
+    """Characteristic polynomial of a 4x4 matrix (numpy.poly: from its eigenvalues)."""
+    A = np.asarray(A, dtype=float)
+    if A.shape != (4, 4):
+        raise InputError(f"quartic_from_matrix: need a 4x4 matrix, got {A.shape}")
+    c = np.real(np.poly(A))
+    return Quartic(float(c[1]), float(c[2]), float(c[3]), float(c[4]), "2-DOF matrix")
+
+
+def _lit_inputs(d):
+    v = d.values
+    return dict(
+        Lp_RB=v["L_p_RB"], Lp_osc=v["L_p_osc"], Mq_osc=v["M_q_osc"],
+        M_alpha=v["M_alpha_p"], L_phi=v["L_phi"],
+        M_phi=v["M_phi_RB"], M_phi_osc=v["M_phi_osc"],
+        L_alpha=v["L_alpha_p_RB"], L_alpha_osc=v["L_alpha_p_osc"],
+        M_pI=v["M_p_I"], Mp_RB=v["M_p_RB"], M_p=v["M_p_RB"], L_qI=v["L_q_I"],
+        r=d.trim_rates[2])
+
+
+def quartic_literal(d) -> Quartic:
+    """The study's literal approximations of a3..a0 (METHOD.md section 7) from derivatives.
+
+    Names map as: L_alpha, L_phi, M_alpha, M_phi are the derivatives with respect to the spin
+    angles alpha', phi (for a constrained flat spin L_phi ~ L_beta); a bare derivative without
+    'osc' is the rotary-balance part where the formula also names an 'osc' one, the total
+    otherwise; M_p in a0 is (M_p)_RB (the study has no M_p,osc); r is the trim yaw rate.
+
+    Against the exact quartic of the idealized matrix (:func:`quartic_idealized`) the study
+    dropped (see :func:`dropped_terms`): L_p M_q from a2 (a product of two dampings),
+    (L_p)_RB (M_alpha - r^2) from a1, and L_p M_q r^2 + L_p M_phi r - L_alpha M_q r
+    - L_alpha M_phi from a0.
+    """
+    x = _lit_inputs(d)
+    r = x["r"]
+    MpT = x["M_pI"] + x["Mp_RB"]
+    t3 = (("-(L_p)_RB", -x["Lp_RB"]), ("-L_p,osc", -x["Lp_osc"]), ("-M_q,osc", -x["Mq_osc"]))
+    t2 = (("-M_alpha", -x["M_alpha"]), ("-[M_pI + (M_p)_RB] L_qI", -MpT * x["L_qI"]),
+          ("-L_phi", -x["L_phi"]), ("r^2", r * r))
+    t1 = (("-(M_phi + M_phi,osc)(r + L_qI)", -(x["M_phi"] + x["M_phi_osc"]) * (r + x["L_qI"])),
+          ("(L_alpha + L_alpha,osc)[r - M_pI - (M_p)_RB]", (x["L_alpha"] + x["L_alpha_osc"]) * (r - MpT)),
+          ("M_q,osc (L_phi - r^2)", x["Mq_osc"] * (x["L_phi"] - r * r)),
+          ("L_p,osc (M_alpha - r^2)", x["Lp_osc"] * (x["M_alpha"] - r * r)))
+    t0 = (("-[M_pI + (M_p)_RB] L_qI r^2", -MpT * x["L_qI"] * r * r),
+          ("-(M_p + M_pI) L_phi r", -(x["M_p"] + x["M_pI"]) * x["L_phi"] * r),
+          ("L_qI M_alpha r", x["L_qI"] * x["M_alpha"] * r),
+          ("M_alpha L_phi", x["M_alpha"] * x["L_phi"]))
+    terms = {"a3": t3, "a2": t2, "a1": t1, "a0": t0}
+    s = {k: float(sum(v for _, v in t)) for k, t in terms.items()}
+    return Quartic(s["a3"], s["a2"], s["a1"], s["a0"], "literal approximations", terms)
+
+
+def quartic_idealized(d) -> tuple:
+    """The idealized 2-DOF matrix behind the literal forms, and its quartic.
+
+    States (p, q, alpha', phi); the trim taken at chi = phi = 0 for the kinematics
+    (alpha'' = q - r phi, phi' = p + r alpha'); L_p = (L_p)_RB + L_p,osc, L_q = L_qI,
+    L_alpha' = L_alpha + L_alpha,osc, L_phi; M_p = (M_p)_RB + M_pI, M_q = M_q,osc,
+    M_alpha, M_phi + M_phi,osc.
+    """
+    x = _lit_inputs(d)
+    r = x["r"]
+    A = np.array([
+        [x["Lp_RB"] + x["Lp_osc"], x["L_qI"], x["L_alpha"] + x["L_alpha_osc"], x["L_phi"]],
+        [x["Mp_RB"] + x["M_pI"], x["Mq_osc"], x["M_alpha"], x["M_phi"] + x["M_phi_osc"]],
+        [0.0, 1.0, 0.0, -r],
+        [1.0, 0.0, r, 0.0]])
+    return A, quartic_from_matrix(A)
+
+
+def dropped_terms(d) -> dict:
+    """What the literal forms leave out of the idealized matrix's exact quartic.
+
+    ``quartic_idealized(d)[1].aK == quartic_literal(d).aK + dropped_terms(d)['aK']`` exactly
+    (the expansion of det(sI - A) of the idealized matrix, done by hand and checked in the
+    tests).
+    """
+    x = _lit_inputs(d)
+    r = x["r"]
+    Lp = x["Lp_RB"] + x["Lp_osc"]
+    Mq = x["Mq_osc"]
+    La = x["L_alpha"] + x["L_alpha_osc"]
+    Mf = x["M_phi"] + x["M_phi_osc"]
+    return {"a3": 0.0, "a2": Lp * Mq, "a1": x["Lp_RB"] * (x["M_alpha"] - r * r),
+            "a0": Lp * Mq * r * r + Lp * Mf * r - La * Mq * r - La * Mf}
+
+
+def routh(qc: Quartic) -> Routh:
+    """Routh conditions of the quartic: all coefficients and the discriminant positive."""
+    a3, a2, a1, a0 = qc.a3, qc.a2, qc.a1, qc.a0
+    disc = a3 * a2 * a1 - a1 * a1 - a3 * a3 * a0
+    failed = tuple(f"{n} = {v:.4g} <= 0" for n, v in (("a0", a0), ("a1", a1), ("a2", a2), ("a3", a3),
+                                                       ("discriminant", disc)) if not v > 0)
+    return Routh(a0, a1, a2, a3, disc, not failed, failed)
+
+
+def double_pole(qc: Quartic) -> complex:
+    """Double-pole approximation sigma + j omega = -a3/4 + j a0^(1/4) (a0 > 0; else nan).
+
+    a0^(1/4) is the modulus of the double pair (the natural frequency), which the study takes
+    for the frequency: the two differ at second order in the damping ratio.
+    """
+    w = qc.a0 ** 0.25 if qc.a0 > 0 else float("nan")
+    return complex(-qc.a3 / 4.0, w)
+
+
+def yaw_roots_closed_form(N_r: float, N_chi: float, N_phi: float, k: float) -> tuple:
+    """Exact roots of s^2 - N_r s - (N_chi + k N_phi) = 0 (METHOD.md section 7)."""
+    disc = N_r * N_r + 4.0 * (N_chi + k * N_phi)
+    sq = cmath.sqrt(disc)
+    return ((N_r + sq) / 2.0, (N_r - sq) / 2.0)
+
+
+def yaw_1dof(d, modes3) -> YawModel:
+    """The 1-DOF yaw model with k = phi/chi from the 3-DOF mode C.
+
+    Parameters
+    ----------
+    d : DimensionalDerivatives
+    modes3 : tuple of Mode   of the 3-DOF model (one named 'C')
+    """
+    C = next((m for m in modes3 if m.name == "C"), None)
+    if C is None:   # yaw roots not oscillatory: take the root with the largest yaw share
+        cands = [m for m in modes3 if m.eigenvector and "chi" in m.x_names]
+        if not cands:
+            raise InputError("yaw_1dof: the 3-DOF model has no yaw mode to take phi/chi from")
+        C = max(cands, key=lambda m: m.yaw_share)
+    ratio = C.component("phi") / C.component("chi")
+    k = float(ratio.real)
+    v = d.values
+    Nr = v["N_r"]
+    Nchi, Nphi = v["N_chi"], v["N_phi"]
+    A = np.array([[Nr, Nchi + k * Nphi], [1.0, 0.0]])
+    m = LinearModel(A, ("r", "chi"), ("rad/s", "rad"), np.array([d.trim_rates[2], 0.0]), np.zeros(2),
+                    "literal", float("nan"), "1dof", {"k": k, "aero_kind": d.aero_kind})
+    return YawModel(m, k, math.degrees(cmath.phase(ratio)), Nr, v["N_r_RB"], v["N_r_osc"], Nchi, Nphi,
+                    yaw_roots_closed_form(Nr, Nchi, Nphi, k), bool(Nr < 0 and Nchi + k * Nphi < 0))
