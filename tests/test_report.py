@@ -1,0 +1,124 @@
+"""The main job end to end: ``spinjsb report`` on the bundled data, report.md against
+results.json number for number, and bad input refused before any work."""
+from __future__ import annotations
+
+import json
+import math
+import re
+import subprocess
+import sys
+
+import pytest
+
+from spinjsb.report import build_report
+
+NUM = re.compile(r"(?<![\w.])[+-]?\d+\.\d+(?:e[+-]?\d+)?(?![\w.])")
+
+
+def _all_numbers(obj, out):
+    if isinstance(obj, bool):
+        return out
+    if isinstance(obj, (int, float)):
+        if math.isfinite(obj):
+            out.append(float(obj))
+    elif isinstance(obj, dict):
+        for v in obj.values():
+            _all_numbers(v, out)
+    elif isinstance(obj, list):
+        for v in obj:
+            _all_numbers(v, out)
+    return out
+
+
+def _renders(token: str, values) -> bool:
+    """Does some value of results.json print as ``token`` (fixed or general format)?"""
+    t = token.lstrip("+")
+    dec = len(t.split(".")[1].split("e")[0])
+    return any(format(v, fmt) == t for v in values for fmt in (f".{dec}f", ".4g", "g"))
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    out = tmp_path_factory.mktemp("rep") / "spin-report"
+    res = build_report(out)
+    return out, res
+
+
+@pytest.mark.slow
+def test_report_has_every_table_and_figure(report):
+    out, res = report
+    md = (out / "report.md").read_text()
+    assert md.startswith("# ") and "ESTIMATED FROM GEOMETRY" in md.splitlines()[2]
+    assert "--aero-data PATH" in md
+    for heading in ("Table 1", "Table 2", "Table 3", "Table 4", "Fig. 3", "conclusions"):
+        assert heading in md, heading
+    for fig in re.findall(r"\]\(([^)]+\.png)\)", md):
+        p = out / fig
+        assert p.is_file() and p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", fig
+    assert len(res["conclusions"]) == 5
+    for n in range(1, 6):
+        assert re.search(rf"^{n}\. \*", md, re.M), f"conclusion {n}"
+
+
+@pytest.mark.slow
+def test_report_numbers_agree_with_results_json(report):
+    """Every decimal number in the report's tables prints from a value in results.json, and
+    the Table 1 cells are exactly the results' values at the printed precision."""
+    out, _ = report
+    md = (out / "report.md").read_text()
+    res = json.loads((out / "results.json").read_text())
+    values = _all_numbers(res, [])
+    bad = []
+    for line in md.splitlines():
+        if not line.startswith("|"):
+            continue
+        for tok in NUM.findall(line):
+            if not _renders(tok, values):
+                bad.append((tok, line[:80]))
+    assert not bad, bad[:10]
+    # Table 1: cell by cell
+    row = next(ln for ln in md.splitlines() if ln.startswith("| equilibrium spin technique |"))
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    eq = res["table1"]["equilibrium"]
+    assert cells[1] == f"{eq['alpha_deg']:.1f}" and cells[2] == f"{eq['lambda']:.3f}"
+    assert cells[6] == f"{eq['v_fps']:.1f}" and cells[7] == f"{eq['omega_rad_s']:.3f}"
+
+
+def test_bad_reference_and_output_refused_before_work(tmp_path):
+    bad = tmp_path / "ref.json"
+    bad.write_text("{ not json")
+    out = tmp_path / "r"
+    res = subprocess.run([sys.executable, "-m", "spinjsb.cli", "report", "--out", str(out), "--reference", str(bad)],
+                         capture_output=True, text=True)
+    assert res.returncode == 2 and "Traceback" not in res.stderr
+    assert "ref.json" in res.stderr and "malformed JSON" in res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1
+    assert not out.exists()
+    assert not any(p.name.startswith(".r.tmp") for p in tmp_path.iterdir())
+    # an output that cannot be a folder
+    f = tmp_path / "file.txt"
+    f.write_text("x")
+    res = subprocess.run([sys.executable, "-m", "spinjsb.cli", "report", "--out", str(f)],
+                         capture_output=True, text=True)
+    assert res.returncode == 2 and "not a folder" in res.stderr and "Traceback" not in res.stderr
+    # a reference without the published table
+    ref2 = tmp_path / "ref2.json"
+    ref2.write_text(json.dumps({"table1": {"row": {"alpha_deg": "72"}}}))
+    res = subprocess.run([sys.executable, "-m", "spinjsb.cli", "report", "--out", str(out), "--reference", str(ref2)],
+                         capture_output=True, text=True)
+    assert res.returncode == 2 and "'alpha_deg'" in res.stderr and "not a number" in res.stderr
+
+
+def test_interrupted_report_leaves_nothing(tmp_path, monkeypatch):
+    """A failure in the middle of the work leaves neither the report folder nor its temporary."""
+    import spinjsb.report as rp
+
+    def boom(*a, **k):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(rp, "_write_report", boom)
+    out = tmp_path / "r"
+    with pytest.raises(KeyboardInterrupt):
+        rp.build_report(out, stream=open("/dev/null", "w"))
+    assert not out.exists()
+    assert list(tmp_path.iterdir()) == []
