@@ -21,11 +21,35 @@ is used.
 * attached flow (|alpha| below the section stall angle): lift coefficient a sin(alpha) cos(alpha)
   normal to the local velocity with the lifting-line slope a = 2 pi AR / (AR + 2), plus a
   section drag ``section_cd0``; centre of pressure at 25 % chord;
-* separated flow: a flat-plate normal force CN90 sin(alpha), CN90 from the plate's aspect ratio
-  (normal flat plates, White, *Fluid Mechanics*, Table 7.3, after Hoerner), no chordwise force;
-  centre of pressure 0.5 - 0.2 cos(alpha) of the chord from the leading edge (0.5 at 90 deg,
-  0.4 at 60 deg: the Fage and Johansen flat-plate measurements, as summarized by Hoerner,
-  *Fluid-Dynamic Drag*, 1965, ch. 3);
+* separated flow (``section_model = "viterna"``, the default): the post-stall model of Viterna
+  and Corrigan (NASA CP-2230, 1982), written as the normal force it implies.  Viterna's lift and
+  drag from stall to 90 deg,
+
+      CL = CDmax/2 sin(2 a) + A2 cos(a)^2 / sin(a),     CD = CDmax sin(a)^2 + B2 cos(a),
+      A2 = (CLs - CDmax sin(as) cos(as)) sin(as) / cos(as)^2,
+      B2 = (CDs - CDmax sin(as)^2) / cos(as),
+
+  give the normal force  CN = CL cos a + CD sin a = CDmax sin a + A2 cos(a)^3 / sin a
+  + B2 sin a cos a.  The stall point (as, CLs, CDs) is the section's own attached-flow model at
+  its stall angle (CLs = a sin(as) cos(as), CDs = ``section_cd0``), so the normal force is
+  continuous at stall.  CDmax is the strip's CN90 (below): Viterna's own aspect-ratio fit
+  CDmax = 1.11 + 0.018 AR is a fit to the same finite-plate data (1.220 against 1.222 for the
+  wing at AR 6.1; 1.17 against 1.19 for the tail), and using CN90 keeps CN(90 deg) equal to the
+  flat-plate value that the crossflow damping derivatives use.  What changes against the plate's
+  sin(a): a finite-aspect-ratio surface loses normal force to tip relief mostly near 90 deg, so
+  between about 30 and 60 deg it keeps a much larger fraction of CN90 than sin(a) (Viterna:
+  0.79 CN90 at 45 deg against 0.71, 0.76 at 30 deg against 0.50 for the wing), as measured on
+  finite flat plates and stalled wings (Hoerner, *Fluid-Dynamic Lift*, 1975, ch. 3).  Beyond
+  90 deg (flow from the trailing edge) the curve is mirrored, CN(a) = CN(180 deg - a), as for a
+  plate; inside 180 deg - as (nearly reversed flow) it falls linearly to zero at 180 deg.
+  Viterna's chordwise force, (A2 - B2) cos(a)^2, is NOT used: it is a by-product of matching the
+  stall point, while post-stall section data show a resultant nearly normal to the chord
+  (Hoerner); the separated strips carry no chordwise force, as before.
+  ``section_model = "flat_plate"`` restores the earlier CN90 sin(alpha), CN90 from the plate's
+  aspect ratio (normal flat plates, White, *Fluid Mechanics*, Table 7.3, after Hoerner);
+* separated flow, both models: no chordwise force; centre of pressure 0.5 - 0.2 cos(alpha) of
+  the chord from the leading edge (0.5 at 90 deg, 0.4 at 60 deg: the Fage and Johansen
+  flat-plate measurements, as summarized by Hoerner, *Fluid-Dynamic Drag*, 1965, ch. 3);
 * between stall and stall + ``stall_blend_deg`` the two are blended with a cos^2 weight.
 
 Controls (elevator, rudder, ailerons) change the angle of the strips they lie on:
@@ -70,6 +94,10 @@ tail crossflow rho/2 CN90 |u_c| u_y dA with the wake shielding, plus fuselage) o
 
 References
 ----------
+Viterna, L. A., and Corrigan, R. D., "Fixed pitch rotor performance of large horizontal axis wind
+turbines", DOE/NASA Workshop on Large Horizontal Axis Wind Turbines (Cleveland, 1981), NASA
+CP-2230 (1982), pp. 69-85.
+Hoerner, S. F., and Borst, H. V., *Fluid-Dynamic Lift*, 1975, ch. 3 (stalled wings and plates).
 Tischler, M. B., and Barlow, J. B., "Dynamic analysis of the flat spin mode of a general aviation
 aircraft", J. Aircraft (1982).
 Pamadi, B. N., and Taylor, L. W., "Estimation of aerodynamic forces and moments on a steadily
@@ -93,7 +121,7 @@ from .paths import DEFAULT_AIRCRAFT, aircraft_dir
 __all__ = [
     "EstimatorConstants", "CONSTANT_RANGES", "DEFAULT_CONSTANTS", "CALIBRATION_ALTITUDE_FT",
     "ALPHA_DEG", "LAMBDA", "BETA_DEG", "CONTROL_SETTINGS_DEG",
-    "flat_plate_cn90", "rotary_coefficients", "oscillatory_derivatives",
+    "flat_plate_cn90", "separated_cn", "SECTION_MODELS", "rotary_coefficients", "oscillatory_derivatives",
     "estimate_database", "write_bundled", "provenance_text", "calibrate",
 ]
 
@@ -147,13 +175,15 @@ class EstimatorConstants:
     control_effectiveness_stalled : float
         Multiplier of the flap chord fraction giving the angle change of a stalled strip per
         unit flap deflection [-].
+    section_model : {'viterna', 'flat_plate'}
+        Separated-flow section normal force: Viterna and Corrigan (default) or CN90 sin(alpha).
     n_span, n_tail, n_fin, n_fuselage, n_chord : int
         Strips per wing semi-span, per horizontal-tail semi-span, on the fin, fuselage stations,
         and chordwise elements for the crossflow derivatives.
     """
 
-    fuselage_prospin_cy: float = 0.6344
-    htail_factor: float = 1.165
+    fuselage_prospin_cy: float = 0.6354
+    htail_factor: float = 1.1691
     fuselage_cd_crossflow: float = 1.1
     prospin_end_deg: float = 40.0
     wake_q_ratio: float = 0.2
@@ -162,6 +192,7 @@ class EstimatorConstants:
     section_cd0: float = 0.01
     fuselage_cd_axial: float = 0.1
     control_effectiveness_stalled: float = 1.0
+    section_model: str = "viterna"
     n_span: int = 30
     n_tail: int = 12
     n_fin: int = 12
@@ -215,6 +246,45 @@ def flat_plate_cn90(aspect_ratio: float) -> float:
     """Normal-force coefficient of a flat plate normal to the flow [-] at ``aspect_ratio``
     (linear interpolation of White's Table 7.3; 1.18 below AR 1)."""
     return float(np.interp(aspect_ratio, _CN90_AR, _CN90_VAL))
+
+
+SECTION_MODELS = ("viterna", "flat_plate")
+
+
+def separated_cn(alpha, cn90, slope, stall, cd0, model: str = "viterna"):
+    """Separated-flow section normal-force coefficient [-] (module docstring).
+
+    Parameters
+    ----------
+    alpha : array_like   local angle of attack [rad], any value (wrapped to -pi..pi)
+    cn90 : array_like    normal-force coefficient at 90 deg (Viterna's CDmax) [-]
+    slope : array_like   attached lift slope [1/rad] (stall point CLs = slope sin(as) cos(as))
+    stall : array_like   stall angle as [rad]
+    cd0 : float          section drag at stall CDs [-]
+    model : {'viterna', 'flat_plate'}
+
+    Returns
+    -------
+    ndarray   CN, odd in alpha; CN(90 deg) = cn90.
+    """
+    a = np.asarray(alpha, dtype=float)
+    if model == "flat_plate":
+        return cn90 * np.sin(a)
+    if model != "viterna":
+        raise InputError(f"section_model {model!r}: choose one of {', '.join(SECTION_MODELS)}")
+    a = np.angle(np.exp(1j * a))                     # wrap to -pi..pi
+    t = np.abs(a)
+    th = np.minimum(t, np.pi - t)                    # mirrored about 90 deg
+    ss, cs = np.sin(stall), np.cos(stall)
+    cls = slope * ss * cs
+    a2 = (cls - cn90 * ss * cs) * ss / cs ** 2
+    b2 = (cd0 - cn90 * ss * ss) / cs
+    thc = np.maximum(th, stall)
+    st, ct = np.sin(thc), np.cos(thc)
+    cn = cn90 * st + a2 * ct ** 3 / st + b2 * st * ct
+    cn_stall = cn90 * ss + a2 * cs ** 3 / ss + b2 * ss * cs
+    cn = np.where(th >= stall, cn, cn_stall * th / stall)   # below stall only as a blend partner
+    return np.sign(a) * cn
 
 
 def _lift_slope(aspect_ratio: float) -> float:
@@ -418,7 +488,9 @@ def _strip_loads(s: _Strips, alpha, beta, omega, defl, k: EstimatorConstants):
     wgt = np.where(x <= 0, 1.0, np.where(x >= 1, 0.0, np.cos(0.5 * np.pi * np.clip(x, 0, 1)) ** 2))
     cl = s.slope[None, :] * np.sin(a_att) * np.cos(a_att)
     ca_, sa_ = np.cos(al), np.sin(al)
-    cn = wgt * (cl * ca_ + k.section_cd0 * sa_) + (1.0 - wgt) * s.cn90[None, :] * np.sin(a_st)
+    cn_sep = separated_cn(a_st, s.cn90[None, :], s.slope[None, :], s.stall[None, :], k.section_cd0,
+                          k.section_model)
+    cn = wgt * (cl * ca_ + k.section_cd0 * sa_) + (1.0 - wgt) * cn_sep
     ct = wgt * cl * sa_ - k.section_cd0 * ca_
     xcp = wgt * 0.25 + (1.0 - wgt) * (0.5 - 0.2 * ca_)
     qa = q * s.q_eff[None, :] * _shield_factor(s, alpha, k) * (s.chord * s.width)[None, :]
@@ -619,7 +691,10 @@ def estimate_database(geometry: Geometry | None = None, aircraft=None, constants
 
 def _short_provenance(k: EstimatorConstants, include_nr_osc: bool) -> str:
     return ("ESTIMATED FROM GEOMETRY by strip theory (spinjsb.estimate), not wind-tunnel data: "
-            "stalled flat-plate normal force on wing and tails, fuselage crossflow drag "
+            + ("post-stall section normal force of Viterna and Corrigan (NASA CP-2230, 1982; CDmax = flat-plate "
+               "CN90) on wing and tails, " if k.section_model == "viterna" else
+               "stalled flat-plate normal force CN90 sin(alpha) on wing and tails, ")
+            + "fuselage crossflow drag "
             f"(CDc {k.fuselage_cd_crossflow:g}) plus a pro-spin fuselage side force "
             f"(C_pro {k.fuselage_prospin_cy:g}, calibrated), horizontal-tail efficiency "
             f"{k.htail_factor:g} (calibrated), vertical tail shielded by the horizontal tail's wake "
@@ -629,6 +704,70 @@ def _short_provenance(k: EstimatorConstants, include_nr_osc: bool) -> str:
             + ("; Cnr estimated (vertical tail and fuselage crossflow)." if include_nr_osc else
                "; other derivatives zero as in the study.")
             + " Geometry: aircraft/lowwing_t4/geometry.xml; see PROVENANCE.md.")
+
+
+def _section_lines(k: EstimatorConstants) -> list:
+    if k.section_model == "flat_plate":
+        return [
+            "  the flat-plate normal force CN90 sin(alpha_local) (CN90 from aspect ratio, White Table 7.3",
+            "  after Hoerner), no chordwise force (`section_model = \"flat_plate\"`).",
+        ]
+    return [
+        "  the post-stall section model of Viterna and Corrigan (L. A. Viterna and R. D. Corrigan,",
+        "  \"Fixed pitch rotor performance of large horizontal axis wind turbines\", NASA CP-2230, 1982)",
+        "  as the normal force it implies, CN = CDmax sin a + A2 cos(a)^3 / sin a + B2 sin a cos a with",
+        "  A2 = (CLs - CDmax sin as cos as) sin as / cos(as)^2 and B2 = (CDs - CDmax sin(as)^2) / cos as;",
+        "  the stall point is the attached model's own (as 16 deg, CLs = a sin as cos as with the",
+        "  lifting-line slope, CDs = `section_cd0`), so CN is continuous at stall; mirrored about 90 deg",
+        "  beyond it (flow from the trailing edge); no chordwise force (post-stall resultants are",
+        "  nearly normal to the chord, Hoerner). CDmax is the flat-plate CN90 from aspect ratio (White",
+        "  Table 7.3 after Hoerner): Viterna's own fit 1.11 + 0.018 AR is a fit to the same plate data",
+        "  (1.220 against 1.222 for the wing), and CN90 keeps CN(90 deg) equal to the value the",
+        "  crossflow damping derivatives use (`section_model = \"viterna\"`, the default).",
+    ]
+
+
+def _history_lines(k: EstimatorConstants) -> list:
+    if k.section_model != "viterna":
+        return []
+    return [
+        "## History of the section model",
+        "",
+        "1. First estimate: separated-flow normal force of a flat plate, CN90 sin(alpha_local), with",
+        "   the same two calibrated constants (fuselage_prospin_cy 0.6344, htail_factor 1.165 gave the",
+        "   graphical point alpha 72.0 deg, lambda 0.60). The full 6-DOF trim had no steady spin: it",
+        "   stalled near alpha 67 deg, lambda 0.50, beta -7 deg, chi 11 deg with Cl and Cn residuals",
+        "   of about 0.007. At the graphical point the rotary rolling moment was Cl = -0.039 (left",
+        "   wing +0.136, right wing -0.174): roll damping of the p = Omega cos(alpha) part of the",
+        "   rotation, which the inertia moment (Iy - Iz) q r can balance only with wing tilt and",
+        "   sideslip that upset the yaw balance.",
+        "2. The section model was changed on physical grounds, not to move the 6-DOF trim. In the flat",
+        "   spin the advancing (left) wing's strips work at alpha_local 43..72 deg, the retreating",
+        "   wing's at 72..101 deg. sin(alpha) makes a surface lose 29 % of its 90-deg normal force at",
+        "   45 deg and 50 % at 30 deg, while stalled sections and finite plates keep a much flatter",
+        "   normal force between about 30 and 90 deg (the tip relief that lowers CN90 from about 2 in",
+        "   two dimensions to 1.2 at AR 6 acts mostly near 90 deg). The Viterna-Corrigan model, the",
+        "   standard post-stall extrapolation, gives 0.79 CN90 at 45 deg and 0.76 at 30 deg. The",
+        "   plate therefore over-predicted the difference between the two wings' normal forces, i.e.",
+        "   the wing's roll damping in the spin (dCl/dlambda at alpha 72 deg, lambda 0.6: -0.076 with",
+        "   the plate, -0.025 with Viterna; Cl there -0.039 -> -0.028).",
+        "3. The calibration was redone with `calibrate()` against the graphical point only (alpha",
+        "   72.0 deg, lambda 0.60, ISA 6000 ft): fuselage_prospin_cy 0.6344 -> "
+        f"{k.fuselage_prospin_cy:g}, htail_factor",
+        f"   1.165 -> {k.htail_factor:g}, both inside their ranges. htail_factor still has to exceed",
+        "   1.05 (Viterna's normal force at 60..85 deg is slightly below the plate's), so its range",
+        "   stays 0.85 .. 1.25. The 6-DOF trim was not a target, and nothing was adjusted after it.",
+        "4. Result at the time of the change: the 6-DOF trim now converges (residual about 1e-14), but",
+        "   to a steep spin, alpha 46.9 deg, lambda 0.375, beta -8 deg, chi 6.7 deg, R 2.1 ft, not to the",
+        "   flat spin near the graphical point. What is left in the estimate: the rotary Cl is still",
+        "   anti-spin (-0.028 at the graphical point), and the fuselage pro-spin side force gives",
+        "   Cn_beta of about +0.002 per deg, so the sideslip of the helix and of the wing tilt that the",
+        "   roll balance needs takes yawing moment away; lambda and with it the pitch-balance alpha",
+        "   fall along a continuous branch of solutions to the steep spin. (Diagnosis only, not applied:",
+        "   with Cl raised by 0.028 in the trim equations the trim sits at alpha 67 deg; with the",
+        "   fuselage's Cn_beta also removed, at alpha 71 deg, lambda 0.59.)",
+        "",
+    ]
 
 
 def provenance_text(constants: EstimatorConstants = DEFAULT_CONSTANTS, geometry: Geometry | None = None) -> str:
@@ -660,9 +799,9 @@ def provenance_text(constants: EstimatorConstants = DEFAULT_CONSTANTS, geometry:
         "* Geometry: `aircraft/lowwing_t4/geometry.xml`; each dimension gives its source or how it",
         "  was estimated. The tail geometry of configuration four is estimated (not published here).",
         "* Strips: the body turns at Omega about the velocity vector (rotary balance); each strip",
-        "  moves at V V_hat + omega x r. Wing and tails: attached lift below stall, flat-plate normal",
-        "  force CN90 sin(alpha_local) after stall (CN90 from aspect ratio, White Table 7.3 after",
-        "  Hoerner). Fuselage: crossflow drag plus an explicit pro-spin side force of its rounded",
+        "  moves at V V_hat + omega x r. Wing and tails: attached lift below stall; after stall",
+    ] + _section_lines(k) + [
+        "  Fuselage: crossflow drag plus an explicit pro-spin side force of its rounded",
         "  cross-section at small crossflow angles. Vertical tail: dynamic pressure reduced in the",
         "  horizontal tail's wake (lines at alpha +- 15 deg from the tail's edges; the 60/30 deg lines of",
         "  the spin-tunnel criterion at alpha 45 deg). Controls: angle changes of the strips they lie on.",
@@ -712,6 +851,7 @@ def provenance_text(constants: EstimatorConstants = DEFAULT_CONSTANTS, geometry:
             lines += [f"Equilibrium spin technique on this data base: {r.message}", ""]
     except Exception as exc:  # noqa: BLE001 - the provenance must still be writable
         lines += [f"(equilibrium not evaluated: {exc})", ""]
+    lines += _history_lines(k)
     lines += [
         "## Known limitations",
         "",

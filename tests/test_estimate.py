@@ -44,7 +44,8 @@ def _rect_wing(span=24.0, chord=4.0, le_x=1.0):
 def test_rectangular_wing_normal_force_at_90_is_the_flat_plate_value():
     """A wing alone at alpha 90 deg is a flat plate normal to the flow: CN = CN90(AR).  White,
     Fluid Mechanics, Table 7.3 (after Hoerner): 1.20 at AR 5, 1.30 at AR 10, so 1.20..1.22 at
-    AR 6; all strips see the same flow, so the match is to round-off."""
+    AR 6 (Viterna's own CDmax = 1.11 + 0.018 AR = 1.22 agrees; the Viterna section model gives
+    CN(90 deg) = CDmax exactly); all strips see the same flow, so the match is to round-off."""
     g, ref = _rect_wing()
     c = E.rotary_coefficients(g, ref, 90.0, 0.0, 0.0)
     assert -c[2] == pytest.approx(E.flat_plate_cn90(6.0), rel=1e-12)
@@ -75,6 +76,63 @@ def test_airplane_normal_force_at_90_is_flat_plate_plus_components(geom, ac):
     assert cn == pytest.approx(expected, rel=1e-2)
     assert 1.2 < cn < 2.0
     assert abs(c[1]) < ROUND_OFF and abs(c[3]) < ROUND_OFF and abs(c[5]) < ROUND_OFF
+
+
+# ------------------------------------------------------------------ separated-flow section model
+def _viterna_cl_cd(a, cdmax, als, cls, cds):
+    """Viterna and Corrigan (NASA CP-2230, 1982) lift and drag from stall to 90 deg, as published."""
+    a2 = (cls - cdmax * math.sin(als) * math.cos(als)) * math.sin(als) / math.cos(als) ** 2
+    b2 = (cds - cdmax * math.sin(als) ** 2) / math.cos(als)
+    cl = cdmax / 2 * math.sin(2 * a) + a2 * math.cos(a) ** 2 / math.sin(a)
+    cd = cdmax * math.sin(a) ** 2 + b2 * math.cos(a)
+    return cl, cd
+
+
+@pytest.mark.parametrize("alpha", [20.0, 30.0, 45.0, 60.0, 72.0, 89.0])
+def test_viterna_normal_force_is_the_projection_of_its_lift_and_drag(alpha):
+    """The estimator uses the normal force CN = CL cos a + CD sin a of Viterna's lift and drag,
+    simplified algebraically; projecting the published CL and CD must give it to round-off."""
+    cn90, slope, als, cd0 = E.flat_plate_cn90(6.1), E._lift_slope(6.1), math.radians(16.0), 0.01
+    a = math.radians(alpha)
+    cl, cd = _viterna_cl_cd(a, cn90, als, slope * math.sin(als) * math.cos(als), cd0)
+    cn = E.separated_cn(a, cn90, slope, als, cd0)
+    assert cn == pytest.approx(cl * math.cos(a) + cd * math.sin(a), rel=1e-12)
+
+
+def test_viterna_section_shape():
+    """Properties that follow from the model, each exact: CN(90 deg) = CDmax = CN90 (so the plate
+    value at 90 deg is kept); continuity with the attached-flow normal force at the stall point
+    it is matched to; odd in alpha; mirrored about 90 deg.  And the physical point of the model:
+    between 30 and 60 deg the normal force is a larger fraction of CN90 than sin(alpha) gives
+    (for a stall point below the plate line, A2 > 0, the extra term A2 cos^3/sin is positive)."""
+    cn90, slope, als, cd0 = E.flat_plate_cn90(6.1), E._lift_slope(6.1), math.radians(16.0), 0.01
+    f = lambda a: float(E.separated_cn(math.radians(a), cn90, slope, als, cd0))  # noqa: E731
+    assert f(90.0) == pytest.approx(cn90, rel=1e-14)
+    cls = slope * math.sin(als) * math.cos(als)
+    attached = cls * math.cos(als) + cd0 * math.sin(als)
+    assert f(16.0) == pytest.approx(attached, rel=1e-12)
+    for a in (20.0, 45.0, 80.0, 100.0, 150.0):
+        assert f(-a) == pytest.approx(-f(a), rel=1e-14)
+        assert f(180.0 - a) == pytest.approx(f(a), rel=1e-12)
+    for a in (30.0, 40.0, 50.0, 60.0):
+        assert f(a) > cn90 * math.sin(math.radians(a))
+    assert f(180.0) == 0.0 and f(0.0) == 0.0
+    assert float(E.separated_cn(0.5, 1.2, 4.0, 0.28, 0.01, "flat_plate")) == pytest.approx(1.2 * math.sin(0.5))
+    with pytest.raises(E.InputError, match="section_model"):
+        E.separated_cn(0.5, 1.2, 4.0, 0.28, 0.01, "sine")
+
+
+def test_viterna_lowers_the_spinning_wings_roll_damping():
+    """Rectangular wing alone in a right flat spin (alpha 72 deg, lambda 0.6): the advancing
+    (left) half works at local angles 43..72 deg, the retreating half at 72..101 deg.  Viterna's
+    curve, flatter than sin(alpha) below 90 deg and mirrored above, narrows the gap between the
+    two halves' normal forces, so the rolling moment (damping, Cl < 0 for the right spin's
+    p > 0) must be smaller in magnitude than with the flat plate, and keep its sign."""
+    g, ref = _rect_wing()
+    vit = E.rotary_coefficients(g, ref, 72.0, 0.6, 0.0)[3]
+    k = dc.replace(E.DEFAULT_CONSTANTS, section_model="flat_plate")
+    plate = E.rotary_coefficients(g, ref, 72.0, 0.6, 0.0, constants=k)[3]
+    assert plate < vit < 0.0
 
 
 # ------------------------------------------------------------------ mirror symmetry
@@ -124,8 +182,9 @@ def test_cn_pro_spin_at_small_lambda_damping_at_large(db, alpha):
 
 
 def test_without_prospin_term_cn_only_damps(geom, ac):
-    """AIRCRAFT-DATA feasibility note: crossflow drag and stalled-plate normal force alone only
-    damp the yaw.  With C_pro = 0, Cn < 0 for every lambda > 0 in the flat-spin range."""
+    """AIRCRAFT-DATA feasibility note: crossflow drag and the stalled-section normal force alone
+    only damp the yaw (the wing's section force has no chordwise part, so the wing yaws only
+    through its dihedral; the fin's normal force opposes its own crossflow).  With C_pro = 0, Cn < 0 for every lambda > 0 in the flat-spin range."""
     k = dc.replace(E.DEFAULT_CONSTANTS, fuselage_prospin_cy=0.0)
     a, lam = np.meshgrid([60.0, 70.0, 80.0, 90.0], np.linspace(0.05, 0.9, 18), indexing="ij")
     c = E.rotary_coefficients(geom, ac, a, lam, 0.0, constants=k)
