@@ -95,7 +95,7 @@ def plot_s_plane(analysis, path, title: str = "") -> Path:
     ax.axhline(0, color="0.7", lw=0.6)
     ax.set_xlabel("real part sigma [1/s]")
     ax.set_ylabel("imaginary part omega [rad/s]")
-    ax.set_title(title or f"roots about the flat spin ({analysis.aero_kind})")
+    ax.set_title(title or f"roots about the steady spin ({analysis.aero_kind})")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()

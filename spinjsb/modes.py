@@ -639,7 +639,7 @@ def format_modes_table(an: ModalAnalysis) -> str:
     """Roots of every model, laid out as the study's Table 2 (rows models, columns A, B, C),
     followed by damping ratio, natural frequency and time to half/double amplitude."""
     head = f"{'model':<16}" + "".join(f"{'mode ' + n:>24}" for n in ("A", "B", "C"))
-    lines = [f"Modes about the flat spin ({an.aero_kind}); roots sigma ± j omega [1/s]", head]
+    lines = [f"Modes about the steady spin ({an.aero_kind}); roots sigma ± j omega [1/s]", head]
     sub = []
     for k in MODEL_NAMES:
         ms = {m.name: m for m in an.modes[k]}

@@ -435,7 +435,7 @@ def _write_report(res: dict, folder: Path) -> None:
     w("![rotary, neutral](rotary_neutral.png)\n![rotary, pro-spin](rotary_prospin.png)\n")
 
     # Table 2
-    w("## 2. Modes about the flat spin (the study's Table 2)\n")
+    w("## 2. Modes about the steady spin (the study's Table 2)\n")
     for kind in AERO_KINDS_REPORT:
         mo = res["modes"].get(kind, {})
         w(f"### {kind}\n")

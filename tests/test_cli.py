@@ -84,3 +84,69 @@ def test_unknown_script(tmp_path, analytic_db):
 def test_help(argv):
     res = run(*argv)
     assert res.returncode == 0 and "usage" in res.stdout
+
+
+def _no_spin_db(analytic_db, tmp_path):
+    """The analytic tables with every pro-spin yawing moment removed: no spin can exist."""
+    import numpy as np
+
+    from spinjsb.aerodata import AeroDatabase, Table
+    rot = dict(analytic_db.rotary)
+    t = rot["Cn"]
+    rot["Cn"] = Table(t.axes, t.breakpoints, -np.abs(t.values) - 0.01)
+    inc = {c: {d: {k: (Table(v.axes, v.breakpoints, 0 * v.values) if k == "Cn" else v) for k, v in s.items()}
+               for d, s in settings.items()} for c, settings in analytic_db.increments.items()}
+    db = AeroDatabase(analytic_db.name, analytic_db.provenance, rot, inc, analytic_db.oscillatory,
+                      analytic_db.reference)
+    return write_database(db, tmp_path / "nospin.xml")
+
+
+def test_trim_without_any_spin_exits_1(tmp_path, analytic_db):
+    p = _no_spin_db(analytic_db, tmp_path)
+    res = run("trim", "--method", "equilibrium", "--aero-data", str(p))
+    assert res.returncode == 1 and "Traceback" not in res.stderr
+    assert "no equilibrium" in res.stderr
+    res = run("trim", "--json", "--aero-data", str(p))
+    assert res.returncode == 1 and "Traceback" not in res.stderr
+    import json
+    assert json.loads(res.stdout)["success"] is False
+    res = run("modes", "--aero-data", str(p))
+    assert res.returncode == 1 and "no steady spin for the modal analysis" in res.stderr
+    assert "nan" not in res.stdout.lower()
+
+
+def test_trim_json_keys(tmp_path):
+    """The bundled airplane: the keys the issue names are all there (values are the physics'
+    business, checked in test_trim)."""
+    import json
+    res = run("trim", "--json")
+    d = json.loads(res.stdout)
+    for k in ("method", "aero", "alpha_deg", "beta_deg", "lambda", "phi_deg", "chi_deg", "omega_rad_s",
+              "v_fps", "vz_fps", "radius_ft", "residual", "iterations", "success"):
+        assert k in d, k
+    res = run("trim", "--method", "equilibrium", "--json")
+    d = json.loads(res.stdout)
+    for k in ("alpha_deg", "lambda", "phi_deg", "omega_rad_s", "v_fps", "vz_fps", "radius_ft", "success"):
+        assert k in d, k
+
+
+def test_modes_json_layout():
+    import json
+    res = run("modes", "--json")
+    assert res.returncode == 0, res.stderr
+    d = json.loads(res.stdout)
+    assert set(d["models"]) == {"3dof-numerical", "3dof-classical", "2dof", "1dof", "double-pole", "6dof-numerical"}
+    assert set(d["routh"]) >= {"a0", "a1", "a2", "a3", "discriminant", "stable"}
+    for m in d["models"]["3dof-numerical"]:
+        assert set(m) == {"mode", "real", "imag", "zeta", "omega_n"}
+
+
+def test_compare_bad_flight_file_writes_nothing(tmp_path):
+    sim = tmp_path / "sim.csv"
+    sim.write_text("time [s],alpha [deg],r [deg/s]\n0,70,250\n0.1,70.5,251\n0.2,71,252\n")
+    flight = tmp_path / "flight.csv"
+    flight.write_text("time [s],alpha [furlong],r [deg/s]\n0,70,250\n0.1,70.5,251\n")
+    plot = tmp_path / "overlay.png"
+    res = run("compare", str(sim), str(flight), "--plot", str(plot))
+    assert_one_line_error(res, 2, "flight.csv", "alpha [furlong]", "unknown unit")
+    assert not plot.exists()
