@@ -1,4 +1,5 @@
-"""Wall time of a 10 s perturbed history (target under 1 s) and of a 30 s script.
+"""Wall time of a 10 s perturbed history (target under 1 s), of the 30 s recovery script and
+of the 75 s spin-entry script (deceleration to the stall, then the spin).
 
 Run: python benchmarks/bench_simulate.py [--db PATH]   (default: the bundled data base if it
 exists, else the analytic verification data base of spinjsb.reference).
@@ -8,6 +9,7 @@ import time
 
 from spinjsb.paths import bundled_aero_data
 from spinjsb.reference import analytic_database, analytic_spin_state
+from spinjsb.scripts import parse_script
 from spinjsb.simulate import run_script, simulate
 
 
@@ -29,7 +31,8 @@ def main():
     print(f"30 s script spin_recovery ({len(th)} samples): {time.perf_counter() - t:.3f} s wall")
     t = time.perf_counter()
     th = run_script("spin_entry", "rotary-oscillatory", db=db)
-    print(f"50 s script spin_entry ({len(th)} samples): {time.perf_counter() - t:.3f} s wall")
+    print(f"{parse_script('spin_entry').end:g} s script spin_entry ({len(th)} samples): "
+          f"{time.perf_counter() - t:.3f} s wall")
 
 
 if __name__ == "__main__":

@@ -1,11 +1,15 @@
 <?xml version="1.0"?>
 <!--
-  The study's 6-DOF time history (METHOD.md section 8): the flat-spin trim with an
-  angle-of-attack perturbation (init_flat_spin_perturbed.xml, written from the 6-DOF trim by
-  spinjsb.simulate.write_flat_spin_ic_files), pro-spin controls held, 10 s.
+  The study's 6-DOF time history (METHOD.md section 8): the steady-spin trim with an
+  angle-of-attack perturbation of 5 deg, pro-spin controls held, 10 s.  The start
+  (init_flat_spin_perturbed.xml) is written from the 6-DOF trim of the bundled data base by
+  spinjsb.simulate.write_flat_spin_ic_files.  With the bundled strip-theory estimate that trim
+  is a STEEP spin (alpha 46.9 deg, lambda 0.375, Omega 3.86 rad/s, V 125.6 ft/s at 6000 ft):
+  the flat point of the equilibrium technique is not an equilibrium of the full model with
+  these data.  The script and file names keep the study's scenario name ("flat spin").
 -->
 <runscript name="flat_spin_perturbed">
-  <description>Flat spin from the trim with an alpha perturbation, pro-spin controls, 10 s</description>
+  <description>Steady spin from the 6-DOF trim (steep with the bundled estimate) with an alpha perturbation, pro-spin controls, 10 s</description>
   <use aircraft="lowwing_t4" initialize="init_flat_spin_perturbed"/>
   <run start="0.0" end="10.0" dt="0.008333333333333333">
     <event name="pro-spin">

@@ -22,4 +22,6 @@
   <property caption="fcs/elevator-pos-rad"> fcs/elevator-pos-rad </property>
   <property caption="fcs/rudder-pos-rad"> fcs/rudder-pos-rad </property>
   <property caption="position/h-sl-ft"> position/h-sl-ft </property>
+  <property caption="accelerations/Nz"> accelerations/Nz </property>
+  <property caption="forces/load-factor"> forces/load-factor </property>
 </output>

@@ -1,16 +1,18 @@
 <?xml version="1.0"?>
 <!--
-  Recovery attempt from the developed flat spin: start at the 6-DOF trim
-  (init_flat_spin_trim.xml) with the pro-spin controls held for 3 s, then rudder full
-  against the spin (full left) and elevator full forward, ailerons neutral, over 0.5 s;
-  30 s in all.
+  Recovery attempt from the developed spin: start at the 6-DOF steady-spin trim
+  (init_flat_spin_trim.xml, spinjsb.simulate.write_flat_spin_ic_files; with the bundled
+  strip-theory estimate a STEEP right spin, alpha 46.9 deg, Omega 3.86 rad/s, 6000 ft; the file
+  and script names keep the study's "flat spin" scenario name) with the pro-spin controls held
+  for 3 s, then rudder full against the spin (full left) and elevator full forward, ailerons
+  neutral, over 0.5 s; 30 s in all.
 -->
 <runscript name="spin_recovery">
-  <description>Flat spin, then anti-spin rudder and forward elevator at 3 s, 30 s</description>
+  <description>Developed spin from the 6-DOF trim, then anti-spin rudder and forward elevator at 3 s, 30 s</description>
   <use aircraft="lowwing_t4" initialize="init_flat_spin_trim"/>
   <run start="0.0" end="30.0" dt="0.008333333333333333">
     <event name="pro-spin">
-      <description>Developed right flat spin, pro-spin controls</description>
+      <description>Developed right spin, pro-spin controls</description>
       <condition> simulation/sim-time-sec ge 0.0 </condition>
       <set name="fcs/aileron-cmd-norm" value="0.0"/>
       <set name="fcs/elevator-cmd-norm" value="-1.0"/>

@@ -9,8 +9,13 @@ and the bundled run scripts.
 * :func:`check_reference` integrates the same equations and the same aerodynamic model with
   scipy (:mod:`spinjsb.reference`) and reports the differences from JSBSim's history.
 * :func:`run_script` runs a JSBSim run script from ``scripts_xml/`` with the Python
-  aerodynamics attached; :func:`write_flat_spin_ic_files` writes the scripts' initialization
-  files from a trim.
+  aerodynamics attached; :func:`write_flat_spin_ic_files` writes the steady-spin scripts'
+  initialization files from a trim (their names keep the study's "flat spin"; the header
+  says which kind of spin the trim is, :func:`spin_kind`).
+* The spin entry starts from the power-off glide trim (:func:`spinjsb.trim.trim_glide`) at
+  1.3 times the 1-g stall speed (:func:`stall_speed`: the glide whose trim alpha is the wing's
+  estimated stall) at 8000 ft (:data:`SPIN_ENTRY`, :func:`spin_entry_trim`,
+  :func:`write_spin_entry_ic`).
 
 Integrators and step: JSBSim's Adams-Bashforth 4 for the rates and the translational
 position, Buss's second-order Lie-group method for the attitude quaternion, dt = 1/120 s
@@ -47,8 +52,9 @@ from .timehistory import TimeHistory
 __all__ = ["perturbed_state", "as_body_state", "aero_model", "simulate", "simulate_both",
            "StepHalving", "step_halving", "ReferenceCheck", "check_reference", "run_script", "trim_for", "simulate_from_trim",
            "write_flat_spin_ic_files", "write_spin_entry_ic", "spin_entry_state",
-           "SPIN_ENTRY_START", "flat_spin_start", "IC_FILES", "CHECK_CHANNELS", "STEP_TOLERANCE",
-           "REFERENCE_TOLERANCE", "PERTURB_ALPHA_DEG", "bounded_oscillation"]
+           "spin_entry_trim", "stall_speed", "stall_alpha_deg", "SPIN_ENTRY", "flat_spin_start", "IC_FILES", "CHECK_CHANNELS", "STEP_TOLERANCE",
+           "REFERENCE_TOLERANCE", "PERTURB_ALPHA_DEG", "bounded_oscillation", "spin_kind",
+           "FLAT_SPIN_ALPHA_DEG"]
 
 #: The study's kind of excitation: a few degrees of angle of attack.
 PERTURB_ALPHA_DEG = 5.0
@@ -460,48 +466,144 @@ def _run_script_in(info, model, workdir, output, end, channels, every, progress,
     return th
 
 
+#: Angle of attack [deg] above which a spin is called flat (below: steep), the convention the
+#: reports and tests use.
+FLAT_SPIN_ALPHA_DEG = 60.0
+
+
+def spin_kind(alpha_rad: float) -> str:
+    """'flat' for an angle of attack at or above :data:`FLAT_SPIN_ALPHA_DEG`, else 'steep'."""
+    return "flat" if math.degrees(alpha_rad) >= FLAT_SPIN_ALPHA_DEG else "steep"
+
+
 def write_flat_spin_ic_files(trim_or_state, folder=None, perturb_alpha_deg: float = PERTURB_ALPHA_DEG,
                              note: str = "") -> dict:
     """Write the flat-spin scripts' initialization files (version 2, planet rotation 0).
 
     ``init_flat_spin_trim.xml`` holds the trim itself (start of the recovery script);
     ``init_flat_spin_perturbed.xml`` the trim with ``perturb_alpha_deg`` added to alpha.
+    The file names keep the study's scenario names; the header comment says which kind of
+    spin the state is (:func:`spin_kind`), with its alpha.
 
     Returns {key: path}.
     """
     x = as_body_state(trim_or_state)
     folder = Path(folder) if folder is not None else aircraft_dir() / DEFAULT_AIRCRAFT
     src = note or "spinjsb.simulate.write_flat_spin_ic_files"
+    kind = (f"a {spin_kind(x.alpha)} spin at alpha {math.degrees(x.alpha):.1f} deg (the file name keeps the "
+            "study's flat-spin scenario name)")
     return {
         "trim": write_ic_file(folder / IC_FILES["trim"], x, name="flat_spin_trim",
-                              comment=f"flat-spin trim; {src}"),
+                              comment=f"steady spin, {kind}: {src}"),
         "perturbed": write_ic_file(folder / IC_FILES["perturbed"], perturbed_state(x, perturb_alpha_deg),
                                    name="flat_spin_perturbed",
-                                   comment=f"flat-spin trim, alpha + {perturb_alpha_deg:g} deg; {src}"),
+                                   comment=f"alpha + {perturb_alpha_deg:g} deg from the steady spin, {kind}: {src}"),
     }
 
 
-#: Start of the spin-entry script: power-off glide at 8000 ft, 150 ft/s, alpha 6 deg, flight-path
-#: angle -7 deg (theta = alpha + gamma = -1 deg), wings level, heading north, no rotation.
-SPIN_ENTRY_START = {"h_ft": 8000.0, "V_fps": 150.0, "alpha_deg": 6.0, "gamma_deg": -7.0}
+#: The spin-entry scenario (``scripts_xml/spin_entry.xml``): a straight, wings-level, power-off
+#: glide trimmed (:func:`spinjsb.trim.trim_glide`) at ``speed_ratio`` times the stall speed at
+#: ``h_ft``, heading north.  The stall speed is the glide speed whose trim angle of attack is
+#: the wing's estimated section stall (``stall_alpha_deg`` of ``aircraft/lowwing_t4/geometry.xml``).
+SPIN_ENTRY = {"h_ft": 8000.0, "speed_ratio": 1.3}
 
 
-def spin_entry_state() -> BodyState:
-    """The spin-entry start (:data:`SPIN_ENTRY_START`) as a body state."""
-    s = SPIN_ENTRY_START
-    a = math.radians(s["alpha_deg"])
-    return BodyState(s["V_fps"] * math.cos(a), 0.0, s["V_fps"] * math.sin(a), 0.0, 0.0, 0.0,
-                     0.0, a + math.radians(s["gamma_deg"]), 0.0, s["h_ft"])
+def stall_alpha_deg(aircraft: str = DEFAULT_AIRCRAFT) -> float:
+    """The wing's estimated stall angle of attack [deg] (``geometry.xml``, the one the
+    aerodynamic estimate uses)."""
+    from .geometry import load_geometry
+    return float(load_geometry(aircraft).wing.stall_alpha_deg)
 
 
-def write_spin_entry_ic(folder=None) -> Path:
-    """Write ``init_spin_entry.xml`` (the spin-entry script's start) into the aircraft folder."""
+def stall_speed(sim, altitude_ft: float, alpha_stall_deg: float | None = None, controls=None,
+                bracket=(60.0, 200.0)):
+    """The 1-g (trimmed glide) stall speed: the airspeed at which the glide trim of
+    :func:`spinjsb.trim.trim_glide` has the angle of attack ``alpha_stall_deg`` (default the
+    wing's, :func:`stall_alpha_deg`).
+
+    The trim alpha falls with speed on the attached-flow branch; the speed is bracketed by
+    stepping down from ``bracket[1]`` in 10 ft/s (bisecting where the glide no longer trims)
+    and found with brentq.  Returns ``(V_fps, GlideTrim)``; raises ConvergenceError if no glide trim
+    reaches that angle of attack.
+    """
+    from scipy.optimize import brentq
+
+    from .errors import ConvergenceError
+    from .trim import trim_glide
+
+    a_s = math.radians(stall_alpha_deg if alpha_stall_deg is not None else stall_alpha_deg())
+    cache = {}
+
+    def da(V):
+        if V not in cache:
+            cache[V] = trim_glide(sim, V, altitude_ft, controls)
+        g = cache[V]
+        return (g.alpha - a_s) if g.success else float("nan")
+
+    lo, hi = float(bracket[0]), float(bracket[1])
+    if not da(hi) < 0:
+        raise ConvergenceError(f"stall speed: the glide trim at {hi:g} ft/s is not below the stall "
+                               f"angle ({cache[hi].message})", cache[hi])
+    # a bracket [V1, V2] with the trim alpha above the stall angle at V1, below at V2: step down
+    # from hi; where the trim fails (slower than the slowest glide), bisect towards V2
+    V2, V1 = hi, None
+    while V2 > lo:
+        Vn = max(lo, V2 - 10.0)
+        f = da(Vn)
+        while not math.isfinite(f) and V2 - Vn > 1e-6:
+            Vn = 0.5 * (Vn + V2)
+            f = da(Vn)
+        if not math.isfinite(f):
+            break
+        if f > 0:
+            V1 = Vn
+            break
+        V2 = Vn
+    if V1 is None:
+        raise ConvergenceError(f"stall speed: no trimmed glide between {lo:g} and {hi:g} ft/s reaches "
+                               f"alpha {math.degrees(a_s):g} deg (slowest {V2:.2f} ft/s at "
+                               f"{math.degrees(cache[V2].alpha):.3f} deg)", cache[V2])
+    lo, hi = V1, V2
+    V = brentq(da, lo, hi, xtol=1e-10, rtol=1e-14)
+    return V, trim_glide(sim, V, altitude_ft, controls)
+
+
+def spin_entry_trim(db=None, policy: str = "clamp"):
+    """The spin entry's start: the glide trim at ``SPIN_ENTRY['speed_ratio']`` times the stall
+    speed (:func:`stall_speed`) at ``SPIN_ENTRY['h_ft']``, on the data base (default the
+    bundled one).  Returns ``(GlideTrim, stall_speed_fps)``; raises ConvergenceError if the
+    glide does not trim."""
+    from .errors import ConvergenceError
+    from .trim import trim_glide
+
+    h = SPIN_ENTRY["h_ft"]
+    with SpinSim(aero_model("rotary-oscillatory", db, policy)) as sim:
+        vs, _ = stall_speed(sim, h)
+        g = trim_glide(sim, SPIN_ENTRY["speed_ratio"] * vs, h)
+    if not g.success:
+        raise ConvergenceError(f"spin entry: {g.message}", g)
+    return g, vs
+
+
+def spin_entry_state(db=None) -> BodyState:
+    """The spin-entry start (:func:`spin_entry_trim`) as a body state."""
+    return spin_entry_trim(db)[0].to_body_state()
+
+
+def write_spin_entry_ic(folder=None, db=None) -> Path:
+    """Write ``init_spin_entry.xml`` (the spin-entry script's start, :func:`spin_entry_trim`)
+    into the aircraft folder (or ``folder``).  The script's elevator command at t = 0 must be
+    the trim's ``elevator`` (a test checks it)."""
     folder = Path(folder) if folder is not None else aircraft_dir() / DEFAULT_AIRCRAFT
-    s = SPIN_ENTRY_START
-    return write_ic_file(folder / "init_spin_entry.xml", spin_entry_state(), name="spin_entry",
-                         comment=(f"spin entry: 1-g glide at {s['h_ft']:g} ft, {s['V_fps']:g} ft/s, alpha "
-                                  f"{s['alpha_deg']:g} deg, flight path {s['gamma_deg']:g} deg; "
-                                  "spinjsb.simulate.write_spin_entry_ic"))
+    g, vs = spin_entry_trim(db)
+    d = math.degrees
+    return write_ic_file(
+        folder / "init_spin_entry.xml", g.to_body_state(), name="spin_entry",
+        comment=(f"spin entry: power-off glide trim (spinjsb.trim.trim_glide) of the bundled estimate at "
+                 f"{SPIN_ENTRY['h_ft']:g} ft, V {g.V:.2f} ft/s = {SPIN_ENTRY['speed_ratio']:g} x the "
+                 f"1-g stall speed {vs:.2f} ft/s (trim alpha = wing stall {stall_alpha_deg():g} deg); "
+                 f"alpha {d(g.alpha):.3f} deg, flight path {d(g.gamma):.3f} deg, elevator command "
+                 f"{g.elevator:.6f}, residual {g.residual:.1e}; spinjsb.simulate.write_spin_entry_ic"))
 
 
 def flat_spin_start(db=None, altitude_ft: float = 6000.0):
@@ -515,7 +617,9 @@ def flat_spin_start(db=None, altitude_ft: float = 6000.0):
     model = aero_model("rotary-oscillatory", db, "clamp")
     try:
         tr = trim_for(model, altitude_ft=altitude_ft)
-        note = f"6-DOF trim (residual {tr.residual:.1e})"
+        note = (f"the 6-DOF steady-spin trim (pro-spin controls, rotary-oscillatory model, {altitude_ft:g} ft) "
+                f"of the data base '{model.db.name}': alpha {math.degrees(tr.alpha):.2f} deg, lambda "
+                f"{tr.lambda_ss:.3f}, Omega {tr.omega:.3f} rad/s, V {tr.V:.1f} ft/s, residual {tr.residual:.1e}")
     except ConvergenceError as exc:
         tr = exc.result
         if not hasattr(tr, "to_body_state"):

@@ -45,10 +45,35 @@ def test_scripts_name_existing_properties_and_ic(name):
             assert sim.pm.hasNode(p)
 
 
+def _pro_spin_latest(path):
+    """The fallback time of the spin entry's pro-spin event (``sim-time-sec ge T``)."""
+    import re
+    root = etree.parse(str(path)).getroot()
+    ev = [e for e in root.iter("event") if e.get("name") == "pro-spin"][0]
+    return float(re.search(r"simulation/sim-time-sec\s+ge\s+([0-9.]+)", ev.findtext("condition")).group(1))
+
+
 def test_spin_entry_timing():
     info = parse_script("spin_entry")
-    # pro-spin at the stall, at 12 s at the latest: at least 30 s of spin before the end
-    assert info.end - 12.0 >= 30.0
+    # pro-spin at the stall, at the fallback time at the latest: at least 30 s of spin
+    assert info.end - _pro_spin_latest(info.path) >= 30.0
+
+
+@pytest.mark.skipif(not bundled_aero_data().is_file(), reason="bundled data base not written yet")
+def test_spin_entry_script_starts_at_the_glide_trim():
+    """The script's elevator at t = 0 and the start of its deceleration schedule are the
+    elevator command of the glide trim init_spin_entry.xml was written from (to the 10
+    digits written in the script: a 1e-10 command step is no transient worth a rewrite when
+    the trim moves at round-off level)."""
+    from spinjsb.simulate import spin_entry_trim
+    g, _ = spin_entry_trim()
+    path = scripts_dir() / "spin_entry.xml"
+    assert _initial_commands(path)["elevator"] == pytest.approx(g.elevator, abs=1e-10)
+    root = etree.parse(str(path)).getroot()
+    ease = [e for e in root.iter("event") if e.get("name") == "ease back"][0]
+    assert ease.get("continuous") == "true"
+    vals = [float(v.text) for v in ease.iter("value")]
+    assert sum(abs(v - g.elevator) < 1e-10 for v in vals) == 2      # e0 in e0 + (e1 - e0) ...
 
 
 def test_output_directive_names_existing_properties():
@@ -63,8 +88,9 @@ def test_output_directive_names_existing_properties():
 def test_initial_commands():
     assert _initial_commands(scripts_dir() / "flat_spin_perturbed.xml") == \
         {"aileron": 0.0, "elevator": -1.0, "rudder": 1.0}
-    assert _initial_commands(scripts_dir() / "spin_entry.xml") == \
-        {"aileron": 0.0, "elevator": 0.0, "rudder": 0.0}
+    c = _initial_commands(scripts_dir() / "spin_entry.xml")
+    assert set(c) == {"aileron", "elevator", "rudder"}
+    assert c["aileron"] == 0.0 and c["rudder"] == 0.0 and -1.0 < c["elevator"] < 0.0   # glide trim
 
 
 def test_bad_script_refused_before_it_runs(tmp_path):
@@ -109,15 +135,58 @@ def test_perturbed_script_equals_simulate_from_its_ic(db):
     assert np.all(np.isfinite(th["r"]))
 
 
+def _jsbsim_columns(path):
+    """All columns of a JSBSim CSV by property name (read_csv keeps only the standard channels)."""
+    import csv
+    with open(path, newline="") as fh:
+        rows = list(csv.reader(fh))
+    data = np.array([[float(x) for x in r] for r in rows[1:]])
+    return {h.strip(): data[:, i] for i, h in enumerate(rows[0])}
+
+
 @pytest.mark.slow
 @pytest.mark.skipif(not bundled_aero_data().is_file(), reason="bundled data base not written yet")
-def test_spin_entry_develops_a_spin():
-    """Bundled data: after the entry the last 10 s show a developed right spin: angle of
-    attack beyond the stall (> 30 deg), spin rate about the vertical positive and steady
-    (its spread under 20 % of its mean).  Which kind (steep, alpha < 60 deg, or flat) is the
-    data's answer, recorded in the report, not asserted."""
-    th = run_script("spin_entry", "rotary-oscillatory")
-    w = th.window(40.0, 50.0)
-    om = w["omega_spin"]
-    assert np.mean(w["alpha"]) > math.radians(30.0)
-    assert np.mean(om) > 1.0 and np.ptp(om) < 0.2 * np.mean(om)
+def test_spin_entry_develops_a_spin(tmp_path):
+    """Bundled data, the whole entry (75 s).  What physics says, not today's numbers:
+
+    Deceleration (start to pro-spin): a 1-g deceleration keeps lift/weight (JSBSim's
+    forces/load-factor) within 1 +- 0.05, and so arrives at the stall angle at the 1-g stall
+    speed (within 5 %: a zoom would arrive slower, a pull-up faster).  Pro-spin comes from the
+    stall condition (alpha 16 deg), before the fallback time, and at least 30 s of spin follow.
+
+    Developed spin, last 10 s: a sustained right spin, the spin rate about the vertical
+    positive at every sample and steady (spread under 10 % of its mean), the yaw rate positive;
+    alpha well above the stall (above 30 deg at every sample); descending at a steady speed:
+    the spread of Vz under 5 % of its mean (in a developed spin Vz follows the local
+    equilibrium, V ~ rho^-1/2: the ~1200 ft descended in 10 s change rho by ~4 %, V by ~2 %;
+    the rest is room for the residual oscillation).  Which kind of spin (steep or flat) is the
+    data's answer, reported, not asserted."""
+    from spinjsb.simulate import spin_entry_trim, stall_alpha_deg
+    jcsv = tmp_path / "entry_jsbsim.csv"
+    th = run_script("spin_entry", "rotary-oscillatory", jsbsim_csv=jcsv)
+    info = parse_script("spin_entry")
+    assert th.t1 == pytest.approx(info.end)
+    k = int(np.argmax(th["rudder"] > 1e-9))              # first step with pro-spin rudder
+    t_ps = th.time[k]
+    assert 2.0 < t_ps < _pro_spin_latest(info.path)
+    assert math.degrees(th["alpha"][k]) == pytest.approx(stall_alpha_deg(), abs=0.1)
+    _, vs = spin_entry_trim()
+    assert th["v"][k] == pytest.approx(vs, rel=0.05)
+    assert th.t1 - t_ps >= 30.0
+    j = _jsbsim_columns(jcsv)
+    before = j["Time"] <= t_ps
+    assert np.max(np.abs(j["forces/load-factor"][before] - 1.0)) < 0.05
+    assert np.all(j["accelerations/Nz"][before] > 0.9)     # body normal: cos(theta) at 1 g
+    w = th.window(th.t1 - 10.0, th.t1)
+    om, vz = w["omega_spin"], w["vz"]
+    assert np.all(om > 0.0) and np.all(w["r"] > 0.0)
+    assert np.ptp(om) < 0.1 * np.mean(om)
+    assert np.all(w["alpha"] > math.radians(30.0))
+    assert np.all(vz > 0.0) and np.ptp(vz) < 0.05 * np.mean(vz)
+    d = np.degrees
+    print(f"pro-spin at {t_ps:.2f} s (alpha {d(th['alpha'][k]):.2f} deg, V {th['v'][k]:.1f} ft/s, "
+          f"stall speed {vs:.1f} ft/s); lift/weight {j['forces/load-factor'][before].min():.3f}.."
+          f"{j['forces/load-factor'][before].max():.3f}, Nz {j['accelerations/Nz'][before].min():.3f}.."
+          f"{j['accelerations/Nz'][before].max():.3f}; last 10 s: alpha {d(w['alpha'].mean()):.1f} deg, "
+          f"lambda {w['lambda'].mean():.3f}, Omega {om.mean():.3f} rad/s, Vz {vz.mean():.1f} ft/s; "
+          f"clamps {th.meta['lookup_clamps']}")

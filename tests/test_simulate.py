@@ -101,16 +101,33 @@ def test_ic_files_round_trip(tmp_path):
     assert "planet_rotation_rate" in files["trim"].read_text()
 
 
+@pytest.mark.skipif(not bundled_aero_data().is_file(), reason="bundled data base not written yet")
 def test_committed_spin_entry_ic_equals_generated(tmp_path):
+    """init_spin_entry.xml is the glide trim at 1.3 x the 1-g stall speed (spin_entry_trim)."""
     S.write_spin_entry_ic(tmp_path)
     name = "init_spin_entry.xml"
     assert (tmp_path / name).read_text() == (aircraft_dir() / "lowwing_t4" / name).read_text()
+    g, vs = S.spin_entry_trim()
+    with SpinSim(None) as sim:
+        sim.initialize_from_file(tmp_path / name)
+        y = sim.state()
+    assert y.V == pytest.approx(S.SPIN_ENTRY["speed_ratio"] * vs, rel=1e-12)
+    assert y.alpha == pytest.approx(g.alpha, abs=1e-12) and y.h == pytest.approx(S.SPIN_ENTRY["h_ft"])
 
 
 @pytest.mark.slow
 @pytest.mark.skipif(not bundled_aero_data().is_file(), reason="bundled data base not written yet")
 def test_committed_flat_spin_ic_equal_generated(tmp_path):
     x, note = S.flat_spin_start()
+    assert "NOT a converged trim" not in note
     S.write_flat_spin_ic_files(x, tmp_path, note=note)
     for name in S.IC_FILES.values():
-        assert (tmp_path / name).read_text() == (aircraft_dir() / "lowwing_t4" / name).read_text(), name
+        text = (aircraft_dir() / "lowwing_t4" / name).read_text()
+        assert (tmp_path / name).read_text() == text, name
+        # the header says what the state is: the 6-DOF trim, and which kind of spin
+        head = text.splitlines()[1]
+        assert "6-DOF steady-spin trim" in head and f"a {S.spin_kind(x.alpha)} spin at alpha" in head
+
+
+def test_spin_kind():
+    assert S.spin_kind(math.radians(70.0)) == "flat" and S.spin_kind(math.radians(46.9)) == "steep"
