@@ -242,15 +242,15 @@ def cmd_simulate(args):
 
 
 def cmd_run_script(args):
-    from .runtime import SpinSim
+    from .simulate import run_script
     model = _model(args, policy="clamp")
-    out = Path(args.out) if args.out else Path(f"{Path(args.script).stem}.csv")
-    if not out.parent.is_dir():
-        raise InputError(f"{out.parent}: output folder does not exist")
-    sim = SpinSim(model, script=args.script)
-    th = sim.run_script(end=args.end, output=out, progress=_progress(f"run {sim.script.name}"))
+    out = _check_out(args.out if args.out else f"{Path(args.script).stem}.csv", "CSV log")
+    jcsv = _check_out(args.jsbsim_csv, "JSBSim log") if args.jsbsim_csv else None
+    th = run_script(args.script, model, output=out, end=args.end, jsbsim_csv=jcsv,
+                    progress=_progress(f"run {Path(args.script).stem}"))
     clamps = th.meta.get("lookup_clamps") or {}
-    print(f"wrote {out}: {len(th.time)} rows, {th.time[-1] - th.time[0]:.2f} s"
+    print(f"wrote {out}" + (f" and {jcsv}" if jcsv else "") + f": {len(th.time)} rows, "
+          f"{th.time[-1] - th.time[0]:.2f} s, model {args.aero}"
           + (f"; table lookups clamped at the data's edge: {clamps}" if clamps else ""))
     return 0
 
@@ -340,6 +340,8 @@ def build_parser():
     p.add_argument("script", help="bundled script name or path to a script XML")
     p.add_argument("--end", type=float, default=None, help="stop time [s] (default: the script's)")
     p.add_argument("--out", default=None, help="CSV log (default NAME.csv)")
+    p.add_argument("--jsbsim-csv", default=None, metavar="FILE",
+                   help="also JSBSim's own CSV through the output directive scripts_xml/output_spin.xml")
     p.set_defaults(func=cmd_run_script)
 
     p = sub.add_parser("compare", help="compare a simulation log with a flight-test time history")
