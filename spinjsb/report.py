@@ -200,7 +200,7 @@ def _run(db, db_path, ref, ref_path, tmp: Path, prog: _Progress, bundled: bool) 
     from .modes import analyze_modes
     from .runtime import DEFAULT_DT, DEFAULT_INTEGRATORS, JSBSIM_VERSION
     from .sensitivity import eigen_sensitivities
-    from .simulate import PERTURB_ALPHA_DEG, bounded_oscillation, simulate
+    from .simulate import FLAT_SPIN_ALPHA_DEG, PERTURB_ALPHA_DEG, bounded_oscillation, simulate
     from .state import Controls
     from .trim import solve_spin
 
@@ -212,6 +212,7 @@ def _run(db, db_path, ref, ref_path, tmp: Path, prog: _Progress, bundled: bool) 
                                "provenance": db.provenance},
                  "reference_file": str(ref_path), "altitude_ft": altitude,
                  "controls": controls.as_dict(), "dt_s": DEFAULT_DT,
+                 "flat_spin_alpha_deg": FLAT_SPIN_ALPHA_DEG,
                  "integrators": DEFAULT_INTEGRATORS},
         "reference": ref,
         "figures": {},
@@ -430,6 +431,10 @@ def _write_report(res: dict, folder: Path) -> None:
         t = res["table1"].get(key, {})
         if not t.get("success"):
             w(f"*{key}:* {t.get('message', 'failed')}\n")
+        elif t.get("alpha_deg", 90.0) < res["meta"]["flat_spin_alpha_deg"]:
+            w(f"*{key}:* the exact steady spin of this data base is a **steep** spin (alpha "
+              f"{N.f('.1f', 'table1', key, 'alpha_deg')} deg, below the {N.f('g', 'meta', 'flat_spin_alpha_deg')} deg "
+              f"taken here as the start of flat spins); the analyses below are about it.\n")
     w("![equilibrium](equilibrium.png)\n")
     w("Rotary-balance coefficients of the data base against the spin parameter:\n")
     w("![rotary, neutral](rotary_neutral.png)\n![rotary, pro-spin](rotary_prospin.png)\n")
@@ -488,7 +493,11 @@ def _write_report(res: dict, folder: Path) -> None:
           f"{'stable' if mo['routh']['stable'] else 'UNSTABLE'} "
           f"(a0 {N.f('.4g', 'modes', kind, 'routh', 'a0')}, a1 {N.f('.4g', 'modes', kind, 'routh', 'a1')}, "
           f"a2 {N.f('.4g', 'modes', kind, 'routh', 'a2')}, a3 {N.f('.4g', 'modes', kind, 'routh', 'a3')}). "
-          f"1-DOF yaw model: k = phi/chi of mode C = {N.f('.3f', 'modes', kind, 'yaw_1dof', 'k')}.\n")
+          f"1-DOF yaw model: k = phi/chi = {N.f('.3f', 'modes', kind, 'yaw_1dof', 'k')}, taken from "
+          + ("mode C's eigenvector" if any(m["mode"] == "C" for m in mo["modes_full"]["3dof-numerical"]) else
+             "the real 3-DOF root with the largest yaw share: the 3-DOF model has no oscillatory yaw mode C "
+             "at this trim, so the 1-DOF model's oscillation has no 3-DOF counterpart")
+          + ".\n")
         # Table 4: eigenvectors
         w("Normalized eigenvectors of the 3-DOF numerical model (the study's Table 4: magnitude, phase in deg; "
           "largest angle = 1):\n")
