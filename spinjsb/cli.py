@@ -155,30 +155,13 @@ def cmd_trim(args):
 
 
 def _load_reference(path):
-    p = Path(path)
-    if not p.is_file():
-        raise InputError(f"{p}: reference file does not exist")
-    try:
-        data = json.loads(p.read_text())
-    except json.JSONDecodeError as exc:
-        raise InputError(f"{p}: malformed JSON at line {exc.lineno}: {exc.msg}") from None
-    if not isinstance(data, dict):
-        raise InputError(f"{p}: a reference file holds one JSON object")
-    t1 = data.get("table1")
-    if not isinstance(t1, dict) or not t1:
-        raise InputError(f"{p}: missing object 'table1' (rows of published steady spins)")
-    for row, vals in t1.items():
-        if not isinstance(vals, dict):
-            raise InputError(f"{p}: table1 row {row!r} is not an object")
-        for k, v in vals.items():
-            if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v):
-                raise InputError(f"{p}: table1 row {row!r}, field {k!r}: {v!r} is not a number")
-    return data
+    from .report import load_reference_file
+    return load_reference_file(path)
 
 
 def default_reference_file() -> Path:
-    """The study's published Table 1, shipped with the package."""
-    return Path(__file__).resolve().parent / "published_study.json"
+    from .report import default_reference_file as f
+    return f()
 
 
 def cmd_modes(args):
