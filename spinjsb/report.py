@@ -200,7 +200,8 @@ def _run(db, db_path, ref, ref_path, tmp: Path, prog: _Progress, bundled: bool) 
     from .modes import analyze_modes
     from .runtime import DEFAULT_DT, DEFAULT_INTEGRATORS, JSBSIM_VERSION
     from .sensitivity import eigen_sensitivities
-    from .simulate import FLAT_SPIN_ALPHA_DEG, PERTURB_ALPHA_DEG, bounded_oscillation, simulate
+    from .simulate import (_KIND, FLAT_SPIN_ALPHA_DEG, PERTURB_ALPHA_DEG, bounded_oscillation,
+                           check_reference, simulate, step_halving)
     from .state import Controls
     from .trim import solve_spin
 
@@ -287,6 +288,19 @@ def _run(db, db_path, ref, ref_path, tmp: Path, prog: _Progress, bundled: bool) 
                 "lookup_clamps": th.meta.get("lookup_clamps") or {}}
         plot_time_histories(ths, tmp / "time_histories.png")
         res["figures"]["time_histories"] = "time_histories.png"
+        # numerical checks of the rotary-oscillatory history: step halving and the scipy reference
+        sh = step_halving(start, "rotary-oscillatory", duration=10.0, db=db)
+        rc = check_reference(start, "rotary-oscillatory", duration=10.0, db=db)
+        disp = {"angle": (math.degrees(1.0), "deg"), "rate": (math.degrees(1.0), "deg/s"), "speed": (1.0, "ft/s")}
+        res["numerics"] = {
+            "step_halving": {"dt_s": list(sh.dts), "success": sh.success, "channels": {
+                ch: {"unit": disp[_KIND[ch]][1], "error": sh.error_estimate[ch] * disp[_KIND[ch]][0],
+                     "order": sh.order[ch], "tolerance": sh.tolerance[ch] * disp[_KIND[ch]][0]}
+                for ch in sh.error_estimate if ch in _KIND}},
+            "reference": {"success": rc.success, "method": "scipy solve_ivp DOP853, rtol = atol = 1e-10",
+                          "channels": {ch: {"unit": disp[_KIND[ch]][1], "max_diff": rc.max_diff[ch] * disp[_KIND[ch]][0],
+                                            "tolerance": rc.tolerance[ch] * disp[_KIND[ch]][0]}
+                                       for ch in rc.max_diff if ch in _KIND}}}
     else:
         res["time_histories"] = {"success": False, "message": "no time histories from the trim: the 6-DOF trim did not converge"}
 
@@ -522,8 +536,8 @@ def _write_report(res: dict, folder: Path) -> None:
         w(f"From the trim of the rotary-oscillatory model with an angle-of-attack perturbation of "
           f"{N.f('g', 'time_histories', 'rotary-oscillatory', 'perturb_alpha_deg')} deg, 10 s, both models, "
           f"JSBSim with AB4 rates and Buss-2 attitude at dt = {N.f('.5f', 'meta', 'dt_s')} s.\n")
-        w("| model | alpha range, deg | growth of alpha p-p (last 2 s / first 2 s of 6 s) | growth of p | growth of q | final spin rate, rad/s | final Vz, ft/s |")
-        w("|---|---|---|---|---|---|---|")
+        w("| model | alpha range, deg | growth of alpha p-p (last 2 s / first 2 s of 6 s) | growth of p | growth of q | final spin rate, rad/s | final Vz, ft/s | lookups clamped at the data's edge |")
+        w("|---|---|---|---|---|---|---|---|")
         for kind in AERO_KINDS_REPORT:
             w(f"| {kind} | {N.f('.1f', 'time_histories', kind, 'alpha_deg_range', 0)} .. "
               f"{N.f('.1f', 'time_histories', kind, 'alpha_deg_range', 1)} | "
@@ -531,8 +545,26 @@ def _write_report(res: dict, folder: Path) -> None:
               f"{N.f('.2f', 'time_histories', kind, 'growth_6s', 'p', 'growth')} | "
               f"{N.f('.2f', 'time_histories', kind, 'growth_6s', 'q', 'growth')} | "
               f"{N.f('.3f', 'time_histories', kind, 'omega_spin_rad_s_final')} | "
-              f"{N.f('.1f', 'time_histories', kind, 'vz_fps_final')} |")
+              f"{N.f('.1f', 'time_histories', kind, 'vz_fps_final')} | "
+              f"{', '.join(f'{k} {v}' for k, v in res['time_histories'][kind]['lookup_clamps'].items()) or 'none'} |")
         w("\n![time histories](time_histories.png)\n")
+        nu = res.get("numerics")
+        if nu:
+            w(f"Numerical checks of the rotary-oscillatory history. Step halving (dt, dt/2, dt/4): error "
+              f"estimate of the dt history = max |x(dt) - x(dt/4)| over 10 s, observed order "
+              f"log2 of the ratio of successive differences; and the same equations and aerodynamic model "
+              f"integrated independently in plain Python ({nu['reference']['method']}).\n")
+            w("| channel | unit | step-halving error | observed order | tolerance | max difference to the scipy reference | tolerance |")
+            w("|---|---|---|---|---|---|---|")
+            for ch, v in nu["step_halving"]["channels"].items():
+                r = nu["reference"]["channels"].get(ch, {})
+                w(f"| {ch} | {v['unit']} | {N.f('.2e', 'numerics', 'step_halving', 'channels', ch, 'error')} | "
+                  f"{N.f('.2f', 'numerics', 'step_halving', 'channels', ch, 'order')} | "
+                  f"{N.f('g', 'numerics', 'step_halving', 'channels', ch, 'tolerance')} | "
+                  + (f"{N.f('.2e', 'numerics', 'reference', 'channels', ch, 'max_diff')} | "
+                     f"{N.f('g', 'numerics', 'reference', 'channels', ch, 'tolerance')} |" if r else "- | - |"))
+            w(f"\nConverged to the stated tolerance: {'yes' if nu['step_halving']['success'] else 'NO'}; "
+              f"JSBSim and the reference agree within it: {'yes' if nu['reference']['success'] else 'NO'}.\n")
     else:
         w(f"{th.get('message')}\n")
 

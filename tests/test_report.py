@@ -34,7 +34,7 @@ def _renders(token: str, values) -> bool:
     """Does some value of results.json print as ``token`` (fixed or general format)?"""
     t = token.lstrip("+")
     dec = len(t.split(".")[1].split("e")[0])
-    return any(format(v, fmt) == t for v in values for fmt in (f".{dec}f", ".4g", "g"))
+    return any(format(v, fmt) == t for v in values for fmt in (f".{dec}f", f".{dec}e", ".4g", "g"))
 
 
 @pytest.fixture(scope="module")
