@@ -150,3 +150,23 @@ def test_compare_bad_flight_file_writes_nothing(tmp_path):
     res = run("compare", str(sim), str(flight), "--plot", str(plot))
     assert_one_line_error(res, 2, "flight.csv", "alpha [furlong]", "unknown unit")
     assert not plot.exists()
+
+
+def test_malformed_aircraft_file(tmp_path, analytic_db):
+    """A broken aircraft file (through SPINJSB_ROOT, the folder holding aircraft/ and
+    scripts_xml/) gives one line naming it, exit 2."""
+    import os
+    import shutil
+
+    from spinjsb.paths import aircraft_dir
+    root = tmp_path / "root"
+    shutil.copytree(aircraft_dir(), root / "aircraft")
+    (root / "scripts_xml").mkdir()
+    f = root / "aircraft" / "lowwing_t4" / "lowwing_t4.xml"
+    f.write_text(f.read_text()[:2000])
+    db = write_database(analytic_db, tmp_path / "db.xml")
+    env = dict(os.environ, SPINJSB_ROOT=str(root))
+    res = subprocess.run([sys.executable, "-m", "spinjsb.cli", "simulate", "--aero-data", str(db),
+                          "--out", str(tmp_path / "a.csv")], capture_output=True, text=True, env=env)
+    assert_one_line_error(res, 2, "lowwing_t4.xml", "malformed aircraft XML")
+    assert not (tmp_path / "a.csv").exists()
