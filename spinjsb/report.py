@@ -236,6 +236,11 @@ def _run(db, db_path, ref, ref_path, tmp: Path, prog: _Progress, bundled: bool) 
         if eq is None:
             eq = e
             res["table1"]["equilibrium"] = e.to_dict()
+            if e.success:
+                # what the technique leaves unbalanced: the rolling moment and the side force
+                c = m_rot.rotary(e.to_dict()["alpha_deg"], e.to_dict()["lambda"], 0.0, elevator_deg=-25.0,
+                                 rudder_deg=25.0)
+                res["table1"]["equilibrium_unbalanced"] = {"Cl": c[3], "CY": c[1]}
             plot_equilibrium(e, tmp / "equilibrium.png")
             res["figures"]["equilibrium"] = "equilibrium.png"
         res["table1"][f"6dof {kind}"] = tr.to_dict() if tr is not None else {
@@ -328,9 +333,17 @@ def _conclusions(res) -> list:
         da = tr["alpha_deg"] - eq["alpha_deg"]
         dl = tr["lambda"] - eq["lambda"]
         ok = abs(da) <= 1.5 and abs(dl) <= 0.03
+        ub = res["table1"].get("equilibrium_unbalanced", {})
         out.append({"n": 1, "claim": "The equilibrium spin technique locates the steady spin well; the 6-DOF trim confirms it.",
-                    "supported": ok, "numbers": {"d_alpha_deg": da, "d_lambda": dl},
-                    "criterion": "6-DOF trim within 1.5 deg and 0.03 of the equilibrium result (the band of the project's trim issue)"})
+                    "supported": ok, "numbers": {"d_alpha_deg": da, "d_lambda": dl,
+                                                 "Cl left unbalanced at the equilibrium point": ub.get("Cl"),
+                                                 "CY left unbalanced": ub.get("CY")},
+                    "criterion": "6-DOF trim within 1.5 deg and 0.03 of the equilibrium result (the band of the project's trim issue)",
+                    "why": None if ok else
+                    "The technique balances only pitch and yaw (with the resultant force along body z); with this data "
+                    "base the rolling moment it leaves unbalanced needs a wing tilt and sideslip whose effect on the "
+                    "yawing moment moves the exact spin away from its point. This is a property of the data base "
+                    "(for the bundled estimate: an estimate, not the study's measurements)."})
     else:
         out.append({"n": 1, "claim": "The equilibrium spin technique locates the steady spin well; the 6-DOF trim confirms it.",
                     "supported": False, "numbers": {},
