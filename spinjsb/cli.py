@@ -101,7 +101,7 @@ def _solve(args):
     """Equilibrium technique and 6-DOF trim for the chosen data base, model and controls."""
     from .trim import solve_spin
     model = _model(args)
-    eq, tr, sim = solve_spin(model, _controls(args), altitude_ft=args.altitude_ft)
+    eq, tr, sim = solve_spin(model, _controls(args), altitude_ft=args.altitude_ft, aircraft_file=args.aircraft)
     return model, eq, tr, sim
 
 
@@ -121,7 +121,7 @@ def cmd_trim(args):
         from .aircraft import load_aircraft
         from .equilibrium import equilibrium_spin
         model = _model(args)
-        ac = load_aircraft()
+        ac = load_aircraft(args.aircraft) if args.aircraft else load_aircraft()
         ctl = _controls(args)
         cdeg = {k: math.degrees(ac.deflection_rad(k, v)) for k, v in ctl.as_dict().items()}
         eq = equilibrium_spin(model, ac, altitude_ft=args.altitude_ft, controls_deg=cdeg)
@@ -204,7 +204,7 @@ def cmd_simulate(args):
     controls = _controls(args)
     if args.ic:
         from .runtime import SpinSim
-        sim = SpinSim(model, dt=args.dt)
+        sim = SpinSim.for_aircraft_file(model, args.aircraft, dt=args.dt)
         sim.initialize_from_file(args.ic, controls)
         th = sim.fly(args.duration, progress=_progress("simulate"))
         if png is not None:
@@ -214,7 +214,8 @@ def cmd_simulate(args):
         from .simulate import simulate_from_trim
         th = simulate_from_trim(model, controls=controls, duration=args.duration,
                                 perturb_alpha_deg=args.perturb_alpha_deg, altitude_ft=args.altitude_ft,
-                                dt=args.dt, png=png, progress=_progress("simulate"))
+                                dt=args.dt, png=png, progress=_progress("simulate"),
+                                aircraft_file=args.aircraft)
     from .timehistory import write_csv
     write_csv(th, out)
     clamps = th.meta.get("lookup_clamps") or {}
@@ -226,6 +227,9 @@ def cmd_simulate(args):
 
 def cmd_run_script(args):
     from .simulate import run_script
+    if args.aircraft:
+        raise InputError("run-script: the aircraft is the one the script names in <use aircraft=...> "
+                         "(looked up in the package's aircraft folder, or under SPINJSB_ROOT); drop --aircraft")
     model = _model(args, policy="clamp")
     out = _check_out(args.out if args.out else f"{Path(args.script).stem}.csv", "CSV log")
     jcsv = _check_out(args.jsbsim_csv, "JSBSim log") if args.jsbsim_csv else None
@@ -275,6 +279,8 @@ def cmd_report(args):
 def _common(p, aero=True):
     p.add_argument("--aero-data", metavar="PATH",
                    help="aerodynamic data base XML (default: the bundled estimate from geometry)")
+    p.add_argument("--aircraft", metavar="FILE",
+                   help="JSBSim aircraft file NAME/NAME.xml (default: the bundled lowwing_t4)")
     if aero:
         p.add_argument("--aero", choices=AERO_KINDS, default="rotary-oscillatory",
                        help="aerodynamic model (default rotary-oscillatory)")
@@ -347,6 +353,7 @@ def build_parser():
     p.add_argument("--out", required=True, help="output folder (created; must not hold a report already)")
     p.add_argument("--aero-data", metavar="PATH", help="aerodynamic data base (default: the bundled estimate)")
     p.add_argument("--reference", metavar="FILE", help="published values (JSON; default: the bundled study values)")
+    p.add_argument("--aircraft", metavar="FILE", help="JSBSim aircraft file NAME/NAME.xml (default: the bundled lowwing_t4)")
     p.set_defaults(func=cmd_report)
     return ap
 

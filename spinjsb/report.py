@@ -149,7 +149,7 @@ def _modes_by_name(an, model):
 
 
 # ------------------------------------------------------------------------------ the work
-def build_report(out, aero_data=None, reference=None, stream=None) -> dict:
+def build_report(out, aero_data=None, reference=None, stream=None, aircraft_file=None) -> dict:
     """Run the study and write ``out/report.md``, ``out/results.json`` and the figures.
 
     Parameters
@@ -158,6 +158,7 @@ def build_report(out, aero_data=None, reference=None, stream=None) -> dict:
     aero_data : path  data base (default: the bundled estimate)
     reference : path  published values (JSON; default: the study's Table 1 shipped here)
     stream : file     where progress goes (default stderr)
+    aircraft_file : path  JSBSim aircraft NAME/NAME.xml (default: the bundled airplane)
 
     Returns
     -------
@@ -166,16 +167,20 @@ def build_report(out, aero_data=None, reference=None, stream=None) -> dict:
     out = validate_out_dir(out)
     ref_path = Path(reference) if reference else default_reference_file()
     ref = load_reference_file(ref_path)
-    from .aerodata import AeroModel, load_database
+    from .aerodata import load_database
     from .paths import bundled_aero_data
     db_path = Path(aero_data) if aero_data else bundled_aero_data()
     db = load_database(db_path)            # bad input fails here, before any work
+    from .aircraft import load_aircraft
+    from .paths import aircraft_file as bundled_aircraft_file
+    ac_path = Path(aircraft_file) if aircraft_file else bundled_aircraft_file()
+    load_aircraft(ac_path)                 # and so does a bad aircraft file
 
     prog = _Progress(total=9, stream=stream)
     parent = out.resolve().parent
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=str(parent)))
     try:
-        results = _run(db, db_path, ref, ref_path, tmp, prog, bundled=(aero_data is None))
+        results = _run(db, db_path, ref, ref_path, tmp, prog, bundled=(aero_data is None), ac_path=ac_path)
         results["timing"] = {"total_s": prog.elapsed()}
         _write_report(results, tmp)
         if out.exists():
@@ -189,7 +194,7 @@ def build_report(out, aero_data=None, reference=None, stream=None) -> dict:
     return results
 
 
-def _run(db, db_path, ref, ref_path, tmp: Path, prog: _Progress, bundled: bool) -> dict:
+def _run(db, db_path, ref, ref_path, tmp: Path, prog: _Progress, bundled: bool, ac_path: Path) -> dict:
     import numpy as np
 
     from . import __version__
@@ -208,7 +213,8 @@ def _run(db, db_path, ref, ref_path, tmp: Path, prog: _Progress, bundled: bool) 
     controls = Controls.pro_spin_right()
     altitude = 6000.0
     res = {
-        "meta": {"spinjsb": __version__, "jsbsim": JSBSIM_VERSION, "aircraft": "lowwing_t4",
+        "meta": {"spinjsb": __version__, "jsbsim": JSBSIM_VERSION, "aircraft": ac_path.stem,
+                 "aircraft_file": str(ac_path),
                  "data_base": {"name": db.name, "path": str(db_path), "bundled": bundled,
                                "provenance": db.provenance},
                  "reference_file": str(ref_path), "altitude_ft": altitude,
@@ -232,7 +238,7 @@ def _run(db, db_path, ref, ref_path, tmp: Path, prog: _Progress, bundled: bool) 
     for kind in AERO_KINDS_REPORT:
         prog(f"equilibrium technique and 6-DOF trim ({kind})")
         model = AeroModel(db, kind=kind, policy="raise")
-        e, tr, sim = solve_spin(model, controls, altitude_ft=altitude)
+        e, tr, sim = solve_spin(model, controls, altitude_ft=altitude, aircraft_file=ac_path)
         if eq is None:
             eq = e
             res["table1"]["equilibrium"] = e.to_dict()
@@ -280,7 +286,8 @@ def _run(db, db_path, ref, ref_path, tmp: Path, prog: _Progress, bundled: bool) 
     if start is not None and start.success:
         ths = {}
         for kind in AERO_KINDS_REPORT:
-            th = simulate(start, kind, duration=10.0, perturb_alpha_deg=PERTURB_ALPHA_DEG, db=db)
+            th = simulate(start, kind, duration=10.0, perturb_alpha_deg=PERTURB_ALPHA_DEG, db=db,
+                          aircraft_file=ac_path)
             ths[kind] = th
             b = bounded_oscillation(th, t_end=6.0)
             res["time_histories"][kind] = {
@@ -294,8 +301,8 @@ def _run(db, db_path, ref, ref_path, tmp: Path, prog: _Progress, bundled: bool) 
         plot_time_histories(ths, tmp / "time_histories.png")
         res["figures"]["time_histories"] = "time_histories.png"
         # numerical checks of the rotary-oscillatory history: step halving and the scipy reference
-        sh = step_halving(start, "rotary-oscillatory", duration=10.0, db=db)
-        rc = check_reference(start, "rotary-oscillatory", duration=10.0, db=db)
+        sh = step_halving(start, "rotary-oscillatory", duration=10.0, db=db, aircraft_file=ac_path)
+        rc = check_reference(start, "rotary-oscillatory", duration=10.0, db=db, aircraft_file=ac_path)
         disp = {"angle": (math.degrees(1.0), "deg"), "rate": (math.degrees(1.0), "deg/s"), "speed": (1.0, "ft/s")}
         res["numerics"] = {
             "step_halving": {"dt_s": list(sh.dts), "success": sh.success, "channels": {
@@ -415,7 +422,10 @@ def _write_report(res: dict, folder: Path) -> None:
     L = []
     w = L.append
     meta = res["meta"]
-    w("# Flat-spin analysis of the NASA low-wing general-aviation airplane (tail configuration four)\n")
+    if meta["aircraft"] == "lowwing_t4":
+        w("# Flat-spin analysis of the NASA low-wing general-aviation airplane (tail configuration four)\n")
+    else:
+        w(f"# Spin analysis of the aircraft '{meta['aircraft']}' ({meta['aircraft_file']})\n")
     if meta["data_base"]["bundled"]:
         w("> **The aerodynamic data base of this report is ESTIMATED FROM GEOMETRY** (strip theory, "
           "`aircraft/lowwing_t4/aero/PROVENANCE.md`), **not the study's wind-tunnel rotary-balance data.** "
@@ -620,5 +630,6 @@ def _short(v) -> str:
 
 def run_report(args) -> int:
     """Command-line entry (``spinjsb report``)."""
-    build_report(args.out, aero_data=args.aero_data, reference=args.reference)
+    build_report(args.out, aero_data=args.aero_data, reference=args.reference,
+                 aircraft_file=getattr(args, "aircraft", None))
     return 0

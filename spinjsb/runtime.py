@@ -170,6 +170,19 @@ class SpinSim:
         self._set_integrators()
         self.steps = 0
 
+    @classmethod
+    def for_aircraft_file(cls, aero, aircraft_file=None, **kw) -> "SpinSim":
+        """A SpinSim for an aircraft given by its file ``.../NAME/NAME.xml`` (None: the bundled
+        airplane); other keywords as for the constructor."""
+        if aircraft_file is None:
+            return cls(aero, **kw)
+        p = Path(aircraft_file)
+        if not p.is_file():
+            raise InputError(f"{p}: aircraft file does not exist")
+        if p.parent.name != p.stem:
+            raise InputError(f"{p}: JSBSim needs the aircraft file at NAME/NAME.xml")
+        return cls(aero, aircraft=p.stem, aircraft_path=p.parent.parent, **kw)
+
     # ----------------------------------------------------------------- properties
     def node(self, path: str):
         """Handle of an existing property; refuses a name the model does not have."""

@@ -126,7 +126,7 @@ def _controls(controls):
 def simulate(trim_or_state, aero_model_kind="rotary-oscillatory", duration: float = 10.0,
              perturb_alpha_deg: float = PERTURB_ALPHA_DEG, dt: float = DEFAULT_DT, db=None,
              controls=None, policy: str = "clamp", integrators=None, channels=None, every: int = 1,
-             output=None, progress=None) -> TimeHistory:
+             output=None, progress=None, aircraft_file=None) -> TimeHistory:
     """Fly the 6-DOF airplane from a trim with an angle-of-attack perturbation.
 
     Parameters
@@ -142,6 +142,7 @@ def simulate(trim_or_state, aero_model_kind="rotary-oscillatory", duration: floa
     policy : {'clamp', 'raise'}  out-of-table policy; clamps are counted in ``meta["lookup_clamps"]``
     integrators : dict, optional   JSBSim integrator settings (default AB4 / Buss2)
     channels, every, output, progress : as in :meth:`spinjsb.runtime.SpinSim.fly`
+    aircraft_file : path, optional   JSBSim aircraft NAME/NAME.xml (default the bundled one)
 
     Returns
     -------
@@ -151,7 +152,7 @@ def simulate(trim_or_state, aero_model_kind="rotary-oscillatory", duration: floa
     aero = aero_model(aero_model_kind, db, policy)
     x0 = perturbed_state(as_body_state(trim_or_state), perturb_alpha_deg)
     ctl = _controls(controls)
-    with SpinSim(aero, dt=dt, integrators=integrators) as sim:
+    with SpinSim.for_aircraft_file(aero, aircraft_file, dt=dt, integrators=integrators) as sim:
         sim.initialize(x0, ctl)
         th = sim.fly(duration, channels=channels, every=every, progress=progress)
     th = TimeHistory(th.time, dict(th.channels), source=f"spinjsb simulate ({aero.kind})",
@@ -165,13 +166,13 @@ def simulate(trim_or_state, aero_model_kind="rotary-oscillatory", duration: floa
     return th
 
 
-def trim_for(model, controls=None, altitude_ft: float = 6000.0):
+def trim_for(model, controls=None, altitude_ft: float = 6000.0, aircraft_file=None):
     """The 6-DOF steady-spin trim of ``model`` (:func:`spinjsb.trim.solve_spin`); raises
     ConvergenceError if the equilibrium technique or the trim fails."""
     from .errors import ConvergenceError
     from .trim import solve_spin
 
-    eq, tr, sim = solve_spin(model, controls, altitude_ft)
+    eq, tr, sim = solve_spin(model, controls, altitude_ft, aircraft_file=aircraft_file)
     sim.close()
     if tr is None:
         raise ConvergenceError(f"equilibrium spin technique (the trim's start) failed: {eq.message}", eq)
@@ -182,13 +183,14 @@ def trim_for(model, controls=None, altitude_ft: float = 6000.0):
 
 def simulate_from_trim(model, controls=None, duration: float = 10.0,
                        perturb_alpha_deg: float = PERTURB_ALPHA_DEG, altitude_ft: float = 6000.0,
-                       dt: float = DEFAULT_DT, png=None, progress=None, trim=None) -> TimeHistory:
+                       dt: float = DEFAULT_DT, png=None, progress=None, trim=None,
+                       aircraft_file=None) -> TimeHistory:
     """Trim ``model`` (an AeroModel) and fly the perturbed history from the trim
     (:func:`simulate`); with ``png`` also draw the seven-panel figure.  ``trim`` skips the
     trim.  The trim is in ``meta["trim"]`` (its ``to_dict()``)."""
-    tr = trim if trim is not None else trim_for(model, controls, altitude_ft)
+    tr = trim if trim is not None else trim_for(model, controls, altitude_ft, aircraft_file=aircraft_file)
     th = simulate(tr, model, duration=duration, perturb_alpha_deg=perturb_alpha_deg, dt=dt,
-                  controls=controls, progress=progress)
+                  controls=controls, progress=progress, aircraft_file=aircraft_file)
     th = TimeHistory(th.time, dict(th.channels), th.source,
                      {**th.meta, "trim": tr.to_dict() if hasattr(tr, "to_dict") else None})
     if png is not None:
@@ -341,7 +343,7 @@ def check_reference(trim_or_state, aero_model_kind="rotary-oscillatory", duratio
                     perturb_alpha_deg: float = PERTURB_ALPHA_DEG, dt: float = DEFAULT_DT, db=None,
                     controls=None, policy: str = "clamp", tolerance: dict | None = None,
                     channels=CHECK_CHANNELS, jsbsim_history: TimeHistory | None = None,
-                    rtol: float = 1e-10, atol: float = 1e-10) -> ReferenceCheck:
+                    rtol: float = 1e-10, atol: float = 1e-10, aircraft_file=None) -> ReferenceCheck:
     """Integrate the same start, equations and aerodynamic model with scipy and compare.
 
     Gravity: JSBSim's value at the start point (``accelerations/gravity-ft_sec2``) and the
@@ -359,7 +361,7 @@ def check_reference(trim_or_state, aero_model_kind="rotary-oscillatory", duratio
     aero = aero_model(aero_model_kind, db, policy)
     ctl = _controls(controls)
     x0 = perturbed_state(as_body_state(trim_or_state), perturb_alpha_deg)
-    with SpinSim(aero, dt=dt) as sim:
+    with SpinSim.for_aircraft_file(aero, aircraft_file, dt=dt) as sim:
         sim.initialize(x0, ctl)
         g0, r0, mass = (sim.get("accelerations/gravity-ft_sec2"), sim.get("position/radius-to-vehicle-ft"),
                         sim.get("inertia/mass-slugs"))

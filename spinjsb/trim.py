@@ -778,7 +778,7 @@ def format_trim_table(equilibrium_dict: dict | None, trim_dict: dict | None, ref
     return "\n".join(out)
 
 
-def solve_spin(model, controls=None, altitude_ft: float = 6000.0, aircraft=None):
+def solve_spin(model, controls=None, altitude_ft: float = 6000.0, aircraft_file=None):
     """The study's two steady spins of one data base: the equilibrium spin technique, then the
     6-DOF trim started from it (METHOD.md section 4).
 
@@ -787,6 +787,7 @@ def solve_spin(model, controls=None, altitude_ft: float = 6000.0, aircraft=None)
     model : AeroModel
     controls : Controls or dict, optional   normalized commands (default pro-spin, right spin)
     altitude_ft : float   ISA altitude [ft]
+    aircraft_file : path, optional   JSBSim aircraft ``NAME/NAME.xml`` (default the bundled one)
 
     Returns
     -------
@@ -794,17 +795,16 @@ def solve_spin(model, controls=None, altitude_ft: float = 6000.0, aircraft=None)
         The trim is None when the equilibrium technique found no equilibrium to start from.
         Neither failure raises: check ``success`` (the command line exits 1).
     """
-    from .aircraft import load_aircraft
     from .equilibrium import equilibrium_spin
     from .runtime import SpinSim
 
     ctl = controls if controls is not None else Controls.pro_spin_right()
     if isinstance(ctl, dict):
         ctl = Controls(**ctl)
-    ac = aircraft if aircraft is not None else load_aircraft()
+    sim = SpinSim.for_aircraft_file(model, aircraft_file)
+    ac = sim.aircraft
     cdeg = {k: math.degrees(ac.deflection_rad(k, v)) for k, v in ctl.as_dict().items()}
     eq = equilibrium_spin(model, ac, altitude_ft=altitude_ft, controls_deg=cdeg)
-    sim = SpinSim(model)
     if not eq.success:
         return eq, None, sim
     tr = trim_spin(sim, ctl, start=eq, altitude_ft=altitude_ft)

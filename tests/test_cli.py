@@ -170,3 +170,32 @@ def test_malformed_aircraft_file(tmp_path, analytic_db):
                           "--out", str(tmp_path / "a.csv")], capture_output=True, text=True, env=env)
     assert_one_line_error(res, 2, "lowwing_t4.xml", "malformed aircraft XML")
     assert not (tmp_path / "a.csv").exists()
+
+
+def test_another_aircraft_file(tmp_path):
+    """--aircraft takes another JSBSim airplane.  Physics check of the plumbing: the
+    equilibrium technique's pitch balance does not depend on the weight and its yaw balance
+    picks lambda, so a heavier copy of the airplane spins at the same alpha and lambda, with the
+    airspeed scaled by sqrt(W2/W1) (vertical force balance W = qbar S C_N); the scan and root
+    finding are the same for both, so the ratio holds to solver precision (1e-6)."""
+    import json
+    import math
+    import shutil
+
+    from spinjsb.paths import aircraft_dir
+    dst = tmp_path / "ac" / "heavy"
+    shutil.copytree(aircraft_dir() / "lowwing_t4", dst)
+    text = (dst / "lowwing_t4.xml").read_text()
+    (dst / "lowwing_t4.xml").unlink()
+    text = text.replace('<emptywt unit="LBS"> 1577.0 </emptywt>', '<emptywt unit="LBS"> 1700.0 </emptywt>')
+    (dst / "heavy.xml").write_text(text.replace('name="lowwing_t4"', 'name="heavy"'))
+    base = json.loads(run("trim", "--method", "equilibrium", "--json").stdout)
+    heavy = json.loads(run("trim", "--method", "equilibrium", "--json", "--aircraft", str(dst / "heavy.xml")).stdout)
+    assert heavy["alpha_deg"] == pytest.approx(base["alpha_deg"], abs=1e-6)
+    assert heavy["lambda"] == pytest.approx(base["lambda"], abs=1e-6)
+    assert heavy["v_fps"] / base["v_fps"] == pytest.approx(math.sqrt(1700.0 / 1577.0), rel=1e-6)
+    # the 6-DOF trim runs on the same file (JSBSim's own mass properties)
+    res = run("trim", "--json", "--aircraft", str(dst / "heavy.xml"))
+    assert json.loads(res.stdout)["success"] is True
+    res = run("trim", "--aircraft", str(tmp_path / "none" / "none.xml"))
+    assert_one_line_error(res, 2, "none.xml", "does not exist")
