@@ -186,8 +186,9 @@ def simulate_from_trim(model, controls=None, duration: float = 10.0,
                        dt: float = DEFAULT_DT, png=None, progress=None, trim=None,
                        aircraft_file=None) -> TimeHistory:
     """Trim ``model`` (an AeroModel) and fly the perturbed history from the trim
-    (:func:`simulate`); with ``png`` also draw the seven-panel figure.  ``trim`` skips the
-    trim.  The trim is in ``meta["trim"]`` (its ``to_dict()``)."""
+    (:func:`simulate`); with ``png`` also draw the seven-panel figure with BOTH aerodynamic
+    models flown from that trim, as the study's Fig. 3 (the returned history is ``model``'s).
+    ``trim`` skips the trim.  The trim is in ``meta["trim"]`` (its ``to_dict()``)."""
     tr = trim if trim is not None else trim_for(model, controls, altitude_ft, aircraft_file=aircraft_file)
     th = simulate(tr, model, duration=duration, perturb_alpha_deg=perturb_alpha_deg, dt=dt,
                   controls=controls, progress=progress, aircraft_file=aircraft_file)
@@ -195,7 +196,14 @@ def simulate_from_trim(model, controls=None, duration: float = 10.0,
                      {**th.meta, "trim": tr.to_dict() if hasattr(tr, "to_dict") else None})
     if png is not None:
         from ._plots_timehist import plot_time_histories
-        plot_time_histories({model.kind: th}, png)
+        other = "rotary" if model.kind == "rotary-oscillatory" else "rotary-oscillatory"
+        th2 = simulate(tr, AeroModel(model.db, kind=other, policy=model.policy), duration=duration,
+                       perturb_alpha_deg=perturb_alpha_deg, dt=dt, controls=controls,
+                       aircraft_file=aircraft_file)
+        pair = {model.kind: th, other: th2}
+        plot_time_histories({k: pair[k] for k in AERO_KINDS}, png,
+                            title=f"6-DOF time histories from the trim of the {model.kind} model, "
+                                  f"alpha perturbation {perturb_alpha_deg:g} deg")
     return th
 
 
