@@ -122,3 +122,22 @@ def test_interrupted_report_leaves_nothing(tmp_path, monkeypatch):
         rp.build_report(out, stream=open("/dev/null", "w"))
     assert not out.exists()
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.slow
+def test_table2_cells_match_results(report):
+    """Table 2, row 3dof-numerical of each model: the mode A and B cells print the roots of
+    results.json at the shown precision."""
+    out, _ = report
+    md = (out / "report.md").read_text()
+    res = json.loads((out / "results.json").read_text())
+    for kind in ("rotary-oscillatory", "rotary"):
+        mo = res["modes"][kind]
+        if not mo.get("success"):
+            continue
+        sec = md.split(f"### {kind}\n", 1)[1]
+        row = next(ln for ln in sec.splitlines() if ln.startswith("| 3dof-numerical |"))
+        cells = [c.strip() for c in row.strip("|").split("|")]
+        for col, name in ((1, "A"), (2, "B")):
+            m = next(x for x in mo["modes_full"]["3dof-numerical"] if x["mode"] == name)
+            assert cells[col].startswith(f"{m['real']:+.3f} +- j{m['imag']:.3f}; zeta {m['zeta']:.3f}"), cells[col]
