@@ -279,3 +279,25 @@ def test_bundled_files_are_what_the_estimator_writes(tmp_path):
     assert p_db.read_text() == bundled.read_text()
     assert p_md.read_text() == (bundled.parent / "PROVENANCE.md").read_text()
     assert bundled.stat().st_size < 3_000_000
+
+
+@pytest.mark.slow
+def test_calibration_is_reproducible_from_another_start():
+    """The two calibrated constants come out of ``calibrate()`` (the documented calibration
+    alone), not by hand: started 10 % away from the bundled values, it returns to them.
+
+    Tolerance from the stopping rule (|alpha error| < 0.01 deg, |lambda error| < 2e-4) through
+    the equilibrium's sensitivities (measured by finite differences of 0.01 in each constant:
+    d alpha/d htail = -8.4 deg, d lambda/d htail = -0.003, d alpha/d prospin = 35 deg,
+    d lambda/d prospin = 0.69): one converged calibration can sit up to 2.5e-3 in htail_factor
+    and 3e-4 in fuselage_prospin_cy from the exact root, two of them twice that.
+    """
+    from dataclasses import replace
+
+    from spinjsb.estimate import DEFAULT_CONSTANTS, calibrate
+    start = replace(DEFAULT_CONSTANTS, fuselage_prospin_cy=0.9 * DEFAULT_CONSTANTS.fuselage_prospin_cy,
+                    htail_factor=1.1 * DEFAULT_CONSTANTS.htail_factor)
+    k, r = calibrate(start=start)
+    assert r.success
+    assert k.fuselage_prospin_cy == pytest.approx(DEFAULT_CONSTANTS.fuselage_prospin_cy, abs=6e-4)
+    assert k.htail_factor == pytest.approx(DEFAULT_CONSTANTS.htail_factor, abs=5e-3)
