@@ -484,6 +484,8 @@ class AeroModel:
         if not (self.b > 0 and self.cbar > 0):
             raise InputError(f"{db.source or db.name}: reference span_ft and chord_ft are needed (or pass b, cbar)")
         self.clamp_counts: dict[str, int] = {}
+        #: quasi-steady spin rate omega . V_hat of the last :meth:`coefficients` call [rad/s]
+        self.omega_ss = 0.0
         self._rot = _Grid([db.rotary[c] for c in COEFFS])
         self._inc = {}
         for ctl, settings in db.increments.items():
@@ -634,6 +636,7 @@ class AeroModel:
         ca, sa, cb, sb = math.cos(alpha), math.sin(alpha), math.cos(beta), math.sin(beta)
         vx, vy, vz = ca * cb, sb, sa * cb
         om = p * vx + q * vy + r * vz
+        self.omega_ss = om          # read by the runtime for its spin/omega-ss property
         kb = self.b / (2.0 * V)
         a_deg, b_deg = alpha * _RAD2DEG, beta * _RAD2DEG
         xs = (a_deg, om * kb, b_deg)

@@ -76,6 +76,11 @@ class AircraftData:
         c = max(-1.0, min(1.0, float(command)))
         return c * (hi if c >= 0 else -lo)
 
+    def deflections_deg(self, controls) -> dict:
+        """Surface deflections [deg] of normalized commands (a Controls or a dict)."""
+        d = controls.as_dict() if hasattr(controls, "as_dict") else dict(controls)
+        return {k: math.degrees(self.deflection_rad(k, v)) for k, v in d.items()}
+
 
 def _num(root, xpath: str, path: Path, unit_factor: dict | None = None) -> float:
     el = root.find(xpath)

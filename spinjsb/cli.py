@@ -123,7 +123,7 @@ def cmd_trim(args):
         model = _model(args)
         ac = load_aircraft(args.aircraft) if args.aircraft else load_aircraft()
         ctl = _controls(args)
-        cdeg = {k: math.degrees(ac.deflection_rad(k, v)) for k, v in ctl.as_dict().items()}
+        cdeg = ac.deflections_deg(ctl)
         eq = equilibrium_spin(model, ac, altitude_ft=args.altitude_ft, controls_deg=cdeg)
         d = eq.to_dict()
         if args.json:

@@ -24,7 +24,6 @@ Design decisions (measured facts from JSBSim 1.3.3 in the project's notes):
 """
 from __future__ import annotations
 
-import math
 import os
 import tempfile
 from pathlib import Path
@@ -223,8 +222,7 @@ class SpinSim:
             om = 0.0
         else:
             C = self.aero.coefficients(a, b, V, p, q, r, de, dr, da)
-            ca, cb = math.cos(a), math.cos(b)
-            om = p * ca * cb + q * math.sin(b) + r * math.sin(a) * cb
+            om = self.aero.omega_ss      # the model's own projection omega . V_hat
             self._lam.set_double_value(om * self.aircraft.b / (2.0 * V))
         self._om.set_double_value(om)
         for n, c in zip(self._coef, C):

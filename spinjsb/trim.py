@@ -803,7 +803,7 @@ def solve_spin(model, controls=None, altitude_ft: float = 6000.0, aircraft_file=
         ctl = Controls(**ctl)
     sim = SpinSim.for_aircraft_file(model, aircraft_file)
     ac = sim.aircraft
-    cdeg = {k: math.degrees(ac.deflection_rad(k, v)) for k, v in ctl.as_dict().items()}
+    cdeg = ac.deflections_deg(ctl)
     eq = equilibrium_spin(model, ac, altitude_ft=altitude_ft, controls_deg=cdeg)
     if not eq.success:
         return eq, None, sim
